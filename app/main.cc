@@ -7,6 +7,7 @@
 #include <map>
 
 #include "commands.h"
+#include "import_bmodes.h"
 #include "rotorbeam/mbs/input_error.h"
 
 namespace {
@@ -71,6 +72,13 @@ int main(int argc, char** argv) {
   campbell->add_flag("--overlay-shape-functions", copt.overlay_shape_functions,
                      "also sweep with the other --shape-functions choice and overlay it");
 
+  std::string bmi_path, bmodes_output;
+  CLI::App* import_bmodes = app.add_subcommand(
+      "import-bmodes", "write the rotorbeam case of a BModes v3 blade (docs/bmodes.md)");
+  import_bmodes->add_option("MAIN.bmi", bmi_path, "BModes main input file")->required();
+  import_bmodes->add_option("-o,--output", bmodes_output,
+                            "case file to write (default: MAIN with the extension .yaml)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -79,6 +87,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*import_bmodes) return rotorbeam::RunImportBModes(bmi_path, bmodes_output);
     if (*demo) return rotorbeam::RunDemo(opt);
     if (*check) return rotorbeam::RunCheck(path);
     if (*equilibrium) return rotorbeam::RunEquilibrium(path, opt);

@@ -3,6 +3,7 @@ add_library(rotorbeam_io
   result_json.cc
   atomic_file.cc
   result_tables.cc
+  bmodes_import.cc
 )
 target_include_directories(rotorbeam_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotorbeam_io PUBLIC rotorbeam_analysis nlohmann_json::nlohmann_json
@@ -10,3 +11,11 @@ target_link_libraries(rotorbeam_io PUBLIC rotorbeam_analysis nlohmann_json::nloh
 rotorbeam_warnings(rotorbeam_io)
 
 rotorbeam_test(io_test SOURCES test/case_reader_test.cc LIBS rotorbeam_io)
+
+# BModes import (issue 6): the library against BModes' own results and the published
+# rotating-cantilever table, and the command's exit codes.
+rotorbeam_test(bmodes_import_test SOURCES test/bmodes_import_test.cc
+               LIBS rotorbeam_io rotorbeam_analysis)
+target_include_directories(bmodes_import_test PRIVATE ${PROJECT_SOURCE_DIR}/validation)
+add_test(NAME bmodes_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/bmodes_cli_test.sh
+                                 $<TARGET_FILE:rotorbeam> ${CMAKE_CURRENT_SOURCE_DIR}/test)
