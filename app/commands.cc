@@ -53,10 +53,12 @@ int RunCheck(const std::string& path) {
       "{}: valid\n  name: {}\n  rotor: omega {:g} rad/s, {} blade(s)\n"
       "  blade: axis length {:.6g} m, mass {:.6g} kg, {} sections, {} point masses\n"
       "  mesh: {} elements, {} nodes, {} DOFs ({} free)\n"
-      "  root: {} chain entries; blade root at [{:.6g}, {:.6g}, {:.6g}] m in the hub frame\n",
+      "  root: {} chain entries ({} hinges, {} rigid bodies); blade root at [{:.6g}, {:.6g}, "
+      "{:.6g}] m in the hub frame\n",
       path, c.name, c.rotor.omega, c.rotor.blades, m.axis_length, m.blade_mass,
       c.blade.sections.size(), c.blade.point_masses.size(), m.element_count(),
-      m.element_count() + 1, m.full_dofs(), m.free_dofs(), c.root.size(), m.p_HF(0), m.p_HF(1),
+      m.element_count() + 1, m.full_dofs(), m.free_dofs(), c.root.size(), m.hinge_count(),
+      m.chain.bodies.size(), m.p_HF(0), m.p_HF(1),
       m.p_HF(2));
   return 0;
 }
@@ -78,12 +80,16 @@ int RunEquilibrium(const std::string& path, const AnalysisOptions& opt) {
 int RunModes(const std::string& path, const AnalysisOptions& opt) {
   const Case c = LoadCase(path, opt);
   const Model m = BuildModel(c);
-  const EquilibriumResult eq = SolveEquilibrium(m, c.rotor.omega, NewtonOptions(opt));
-  if (!eq.converged) {
-    std::cerr << "rotorbeam: " << eq.message << "\n";
+  const std::vector<EquilibriumResult> eqs =
+      SolveRotorEquilibrium(m, c.rotor.omega, NewtonOptions(opt));
+  if (!eqs.back().converged) {
+    std::cerr << "rotorbeam: " << eqs.back().message << "\n";
     return 1;
   }
-  const ModesResult modes = SolveModes(m, eq.q, c.rotor.omega, opt.mode_count);
+  const EquilibriumResult& eq = eqs.front();
+  std::vector<Eigen::VectorXd> q;
+  for (const EquilibriumResult& e : eqs) q.push_back(e.q);
+  const ModesResult modes = SolveRotorModes(m, q, c.rotor.omega, opt.mode_count);
   if (!modes.ok) {
     std::cerr << "rotorbeam: " << modes.message << "\n";
     return 1;

@@ -38,12 +38,12 @@ struct Setup {
 };
 
 Eigen::VectorXd FullNewton(const rotorbeam::Model& model, int* iterations = nullptr) {
-  const rotorbeam::FrameMotion motion = rotorbeam::SteadyFrameMotion(model, kOmega);
+  const rotorbeam::BladeDrive motion = rotorbeam::SteadyDrive(model, kOmega);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.free_dofs());
   Eigen::SparseLU<rotorbeam::SparseMatrix> lu;
   int it = 0;
   for (; it < 40; ++it) {
-    const rotorbeam::Linearization lin = rotorbeam::Linearize(model, q, motion, 1.0, true);
+    const rotorbeam::Linearization lin = rotorbeam::Linearize(model, q, motion, true);
     lu.compute(lin.K);
     if (lu.info() != Eigen::Success) break;
     const Eigen::VectorXd dq = lu.solve(-lin.residual);
@@ -75,7 +75,7 @@ void SetCounters(benchmark::State& state, const rotorbeam::Model& model) {
 
 void BM_AssembleTerms(benchmark::State& state) {
   const Setup s = MakeSetup(state);
-  const rotorbeam::FrameMotion motion = rotorbeam::SteadyFrameMotion(s.model, kOmega);
+  const rotorbeam::BladeDrive motion = rotorbeam::SteadyDrive(s.model, kOmega);
   for (auto _ : state) {
     rotorbeam::Linearization lin = rotorbeam::Linearize(s.model, s.q, motion);
     benchmark::DoNotOptimize(lin);
@@ -85,7 +85,7 @@ void BM_AssembleTerms(benchmark::State& state) {
 
 void BM_Residual(benchmark::State& state) {
   const Setup s = MakeSetup(state);
-  const rotorbeam::FrameMotion motion = rotorbeam::SteadyFrameMotion(s.model, kOmega);
+  const rotorbeam::BladeDrive motion = rotorbeam::SteadyDrive(s.model, kOmega);
   for (auto _ : state) {
     Eigen::VectorXd r = rotorbeam::CalcResidual(s.model, s.q, motion);
     benchmark::DoNotOptimize(r.data());

@@ -119,4 +119,45 @@ inline Case GeneralBladeCase(double omega = 40.0) {
   return c;
 }
 
+inline RootStep Hinge(HingeAxis axis, double stiffness = 0.0, double damping = 0.0,
+                      double neutral_deg = 0.0) {
+  RootStep h;
+  h.kind = RootStep::Kind::hinge;
+  h.hinge = axis;
+  h.stiffness = stiffness;
+  h.damping = damping;
+  h.neutral_deg = neutral_deg;
+  return h;
+}
+
+inline RootStep Offset(double x, double y = 0.0, double z = 0.0) {
+  RootStep o;
+  o.kind = RootStep::Kind::offset;
+  o.offset = Eigen::Vector3d(x, y, z);
+  return o;
+}
+
+/// The general blade on a full root chain: offset, flap hinge with a spring, offset, lag
+/// hinge with spring and damper, a rigid body (the hub-side bearing), pitch hinge with a
+/// spring (the pitch link), then the general blade's own cone and pitch; structural damping.
+inline Case ArticulatedBladeCase(double omega = 40.0) {
+  Case c = GeneralBladeCase(omega);
+  RootStep body;
+  body.kind = RootStep::Kind::rigid_body;
+  body.rigid_body.mass = 2.0;
+  body.rigid_body.cg = Eigen::Vector3d(0.05, 0.01, -0.005);
+  body.rigid_body.inertia << 0.01, 0.001, 0.0, 0.001, 0.02, 0.0, 0.0, 0.0, 0.015;
+  const std::vector<RootStep> own = c.root;
+  c.root = {Offset(0.2),
+            Hinge(HingeAxis::flap, 2.0e4, 0.0, 2.0),
+            Offset(0.05, 0.01, 0.0),
+            Hinge(HingeAxis::lag, 5.0e4, 300.0),
+            body,
+            Hinge(HingeAxis::pitch, 8.0e3, 0.0, 1.0)};
+  c.root.insert(c.root.end(), own.begin() + 1, own.end());  // the cone and pitch rotations
+  c.model.structural_damping.type = StructuralDampingSpec::Type::stiffness_proportional;
+  c.model.structural_damping.beta = 2.0e-4;
+  return c;
+}
+
 }  // namespace rotorbeam::testing

@@ -9,5 +9,6 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
   set_source_files_properties(modes.cc PROPERTIES COMPILE_OPTIONS -Wno-use-after-free)
 endif()
 
-rotorbeam_test(analysis_test SOURCES test/blade_system_test.cc LIBS rotorbeam_analysis)
+rotorbeam_test(analysis_test SOURCES test/blade_system_test.cc test/multibody_test.cc
+               LIBS rotorbeam_analysis)
 target_include_directories(analysis_test PRIVATE ${PROJECT_SOURCE_DIR}/validation)

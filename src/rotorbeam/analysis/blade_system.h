@@ -1,52 +1,84 @@
 #pragma once
-// The assembled equations of the blade body with prescribed frame motion (lower rows of
-// paper eq. 1): M_ff r_I'' + D r_I' + f_int(r_I) = Q_v^f(r_I, r_I') + Q_g^f + Q_e^f,
-// on the free DOFs (Model's DOF map).
+// The equations of motion of one blade on its root chain, in its generalized coordinates
+// z = (flexible DOFs r_I, hinge angles beta) (Model's DOF map):
+//
+//   R(z, z', z'') = M(z) z'' + (forces) = 0
+//
+// flexible rows: the lower rows of paper eq. (1), M_ff r_I'' + D_ff r_I' + f_int(r_I)
+//   - Q_v^f - Q_g^f - Q_e^f, where the FFR's motion (v, omega and their rates) follows from the
+//   hub rotation and the hinge angles, rates and accelerations;
+// hinge rows: the FFR body's upper rows of eq. (1) (the rigid-body loads with m_RR, S_t,
+//   J_theta_theta, S_bar, J_theta_f), and those of the chain's rigid bodies, projected onto
+//   each hinge with its partial velocities (the moment about the hinge axis), plus the
+//   hinge's spring and damper.
+//
+// The hub's rotation is prescribed, so the blades of a rotor do not load each other: each
+// blade is one such system, at its own azimuth.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include "rotorbeam/ffr/frame_motion.h"
 #include "rotorbeam/mbs/model.h"
 
 namespace rotorbeam {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-/// The FFR's motion when the hub spins at constant omega [rad/s] about +z: angular velocity
-/// and origin acceleration R_HF^T (omega~ omega~ p_HF); gravity taken at hub azimuth 0
-/// (hub frame = inertial frame), scaled by `load_factor` with the external loads.
-FrameMotion SteadyFrameMotion(const Model& model, double omega, double load_factor = 1.0);
-
-/// Free DOFs -> full blade DOF vector (root node clamped, zeros).
-Eigen::VectorXd ExpandToFull(const Model& model, const Eigen::VectorXd& q_free);
-
-/// Static residual R(q) = f_int(q) - Q_v^f(q, 0) - Q_g^f - load_factor Q_e^f on free DOFs.
-Eigen::VectorXd CalcResidual(const Model& model, const Eigen::VectorXd& q,
-                             const FrameMotion& motion, double load_factor = 1.0);
-
-/// Linearization about (q, qd): K = dR/dq (structural + geometric + centrifugal +
-/// propeller-moment terms), D = -dQ_v/dqd (gyroscopic), M = M_ff(q) (eq. 13); and R(q).
-struct Linearization {
-  SparseMatrix K, D, M;
-  SparseMatrix K_elastic;  ///< d f_int / dq alone (strain energy Hessian)
-  Eigen::VectorXd residual;
-  Eigen::VectorXd f_internal;  ///< the internal-force part f_int of the residual
+/// What drives one blade at an instant.
+struct BladeDrive {
+  double omega = 0;        ///< hub speed [rad/s] about +z
+  double omega_dot = 0;    ///< [rad/s^2]
+  double azimuth = 0;      ///< blade azimuth [rad] (hub angle + blade position): where gravity points
+  double time = 0;         ///< [s], for the time functions of the external loads
+  double load_factor = 1;  ///< scales gravity and the external loads (continuation)
 };
-/// With `stiffness_only`, D and M are left empty (Newton needs K and R alone).
-Linearization Linearize(const Model& model, const Eigen::VectorXd& q, const FrameMotion& motion,
-                        double load_factor = 1.0, bool stiffness_only = false);
+
+/// Azimuth of blade b on the hub at hub angle 0: 2 pi b / N.
+double BladeAzimuth(const Model& model, int blade);
+
+/// Constant speed omega at t = 0, blade b's azimuth.
+BladeDrive SteadyDrive(const Model& model, double omega, double load_factor = 1.0, int blade = 0);
+
+/// Generalized coordinates -> full blade DOF vector (root node clamped, zeros).
+Eigen::VectorXd ExpandToFull(const Model& model, const Eigen::VectorXd& z);
 
 /// Loads the blade applies to the root chain at the root node, in the FFR.
 struct RootLoads {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< [N]
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< [N m]
 };
-RootLoads CalcRootLoads(const Model& model, const Eigen::VectorXd& q, const FrameMotion& motion);
+
+/// R and, as asked, its Jacobians: K = dR/dz (structural + geometric + centrifugal +
+/// propeller-moment terms, hinge springs), D = dR/dz' (gyroscopic, D_ff, hinge dampers),
+/// M = dR/dz''. The terms of M(z) z'' that depend on z are not differentiated in K (they
+/// vanish at an equilibrium, where z'' = 0).
+struct Linearization {
+  SparseMatrix K, D, M;
+  SparseMatrix K_elastic;  ///< d f_int / dz alone (strain energy Hessian)
+  Eigen::VectorXd residual;
+  Eigen::VectorXd f_internal;  ///< the internal-force part f_int of the residual
+  RootLoads root_loads;
+};
+enum class Jacobians { none, stiffness, all };
+
+Linearization EvaluateBlade(const Model& model, const Eigen::VectorXd& z,
+                            const Eigen::VectorXd& zd, const Eigen::VectorXd& zdd,
+                            const BladeDrive& drive, Jacobians jacobians);
+
+/// About a static state (z' = z'' = 0). With `stiffness_only`, D and M are left empty.
+Linearization Linearize(const Model& model, const Eigen::VectorXd& z, const BladeDrive& drive,
+                        bool stiffness_only = false);
+
+/// Static residual R(z, 0, 0).
+Eigen::VectorXd CalcResidual(const Model& model, const Eigen::VectorXd& z,
+                             const BladeDrive& drive);
+
+/// Root loads in a static state.
+RootLoads CalcRootLoads(const Model& model, const Eigen::VectorXd& z, const BladeDrive& drive);
 
 /// Tip results relative to the FFR: translation of the last node and the elastic twist
 /// (its rotation vector along the tip element axis, paper theta_flex) [rad].
-Eigen::Vector3d TipDisplacement(const Model& model, const Eigen::VectorXd& q);
-double TipElasticTwist(const Model& model, const Eigen::VectorXd& q);
+Eigen::Vector3d TipDisplacement(const Model& model, const Eigen::VectorXd& z);
+double TipElasticTwist(const Model& model, const Eigen::VectorXd& z);
 
 }  // namespace rotorbeam

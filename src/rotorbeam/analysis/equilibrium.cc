@@ -36,12 +36,12 @@ struct NewtonOutcome {
 // Newton at load factor lambda from q (updated in place).
 NewtonOutcome Newton(const Model& model, double omega, double lambda,
                      const EquilibriumOptions& opt, Eigen::VectorXd* q) {
-  const FrameMotion motion = SteadyFrameMotion(model, omega * std::sqrt(lambda), lambda);
+  const BladeDrive drive = SteadyDrive(model, omega * std::sqrt(lambda), lambda, opt.blade);
   NewtonOutcome out;
   const RoundOff floor = RoundOffFloors(model);
   Eigen::SparseLU<SparseMatrix> lu;
   for (int it = 0; it <= opt.max_iterations; ++it) {
-    const Linearization lin = Linearize(model, *q, motion, lambda, true);
+    const Linearization lin = Linearize(model, *q, drive, true);
     const double r = lin.residual.norm();
     out.residual = r;
     // Load scale: the residual's own parts, so that the test is unit-consistent.
@@ -77,7 +77,7 @@ NewtonOutcome Newton(const Model& model, double omega, double lambda,
     Eigen::VectorXd trial = *q + dq;
     for (int k = 0; k < 12 && !accepted; ++k, alpha *= 0.5) {
       trial = *q + alpha * dq;
-      const Eigen::VectorXd rt = CalcResidual(model, trial, motion, lambda);
+      const Eigen::VectorXd rt = CalcResidual(model, trial, drive);
       if (!rt.allFinite()) continue;
       accepted = Eigen::VectorXd(lu.solve(rt)).norm() < dq_norm;
     }
@@ -135,6 +135,22 @@ EquilibriumResult SolveEquilibrium(const Model& model, double omega,
   res.residual = o.residual;
   res.converged = true;
   return res;
+}
+
+std::vector<EquilibriumResult> SolveRotorEquilibrium(const Model& model, double omega,
+                                                     const EquilibriumOptions& options) {
+  std::vector<EquilibriumResult> out;
+  for (int b = 0; b < model.blade_count(); ++b) {
+    EquilibriumOptions o = options;
+    o.blade = b;
+    const Eigen::VectorXd* start = b > 0 ? &out.back().q : nullptr;
+    out.push_back(SolveEquilibrium(model, omega, o, start));
+    if (!out.back().converged) {
+      if (model.blade_count() > 1) out.back().message += " (blade " + std::to_string(b + 1) + ")";
+      break;
+    }
+  }
+  return out;
 }
 
 }  // namespace rotorbeam

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "rotorbeam/mbs/model.h"
 
@@ -12,6 +13,7 @@ struct EquilibriumOptions {
   double tolerance = 1e-10;  ///< on |R| relative to the load scale |f_int| + |Q|
   int max_iterations = 40;   ///< Newton iterations per continuation step
   int max_steps = 60;        ///< continuation steps in (omega^2, loads) at most
+  int blade = 0;             ///< which blade of the rotor: its azimuth orients gravity
 };
 
 struct EquilibriumResult {
@@ -30,5 +32,10 @@ struct EquilibriumResult {
 EquilibriumResult SolveEquilibrium(const Model& model, double omega,
                                    const EquilibriumOptions& options = {},
                                    const Eigen::VectorXd* start = nullptr);
+
+/// Every blade's equilibrium (each at its azimuth; they differ where gravity has a component
+/// in the rotor plane). Stops at the first blade that does not converge (the last entry).
+std::vector<EquilibriumResult> SolveRotorEquilibrium(const Model& model, double omega,
+                                                     const EquilibriumOptions& options = {});
 
 }  // namespace rotorbeam

@@ -12,7 +12,11 @@ EquilibriumSummary Summarize(const Model& model, const EquilibriumResult& eq) {
   s.residual = eq.residual;
   s.tip_displacement = TipDisplacement(model, eq.q);
   s.tip_elastic_twist_deg = TipElasticTwist(model, eq.q) * 180.0 / std::numbers::pi;
-  s.root_loads = CalcRootLoads(model, eq.q, SteadyFrameMotion(model, eq.omega));
+  s.root_loads = CalcRootLoads(model, eq.q, SteadyDrive(model, eq.omega));
+  for (int j = 0; j < model.hinge_count(); ++j) {
+    s.hinges_deg[model.chain.hinges[j].name + "_deg"] =
+        eq.q(model.HingeIndex(j)) * 180.0 / std::numbers::pi;
+  }
   return s;
 }
 

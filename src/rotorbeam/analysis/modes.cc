@@ -53,12 +53,18 @@ class StateSpaceShiftInvert {
 
 // Kinetic-energy split of a mode shape r (velocity lambda r; the common factor cancels)
 // into translation along the axis, in the rotor plane across it, normal to it, and the
-// rotation about the axis (SPEC.md `energy_fractions`).
+// rotation about the axis (SPEC.md `energy_fractions`). A hinge angle moves the blade rigidly:
+// its points by n_j x (x - o_j), its sections by n_j.
 EnergyFractions SplitEnergy(const Model& model, const Eigen::VectorXd& q,
                             const Eigen::VectorXcd& r) {
+  using Vec3c = Eigen::Vector3cd;
+  const int nf = model.flexible_dofs();
   const Eigen::VectorXd full_q = ExpandToFull(model, q);
   Eigen::VectorXcd full_r = Eigen::VectorXcd::Zero(model.full_dofs());
-  full_r.tail(model.free_dofs()) = r;
+  full_r.tail(nf) = r.head(nf);
+  std::vector<double> beta(model.hinge_count());
+  for (int j = 0; j < model.hinge_count(); ++j) beta[j] = q(model.HingeIndex(j));
+  const ChainState<double> chain = EvaluateChain<double>(model.chain, {}, beta, beta, beta);
   EnergyFractions f;
   for (int e = 0; e < model.element_count(); ++e) {
     const BeamElement& el = model.elements[e];
@@ -68,8 +74,14 @@ EnergyFractions SplitEnergy(const Model& model, const Eigen::VectorXd& q,
     const Eigen::Matrix<std::complex<double>, 16, 1> re =
         full_r.segment<kElementDofs>(Model::ElementOffset(e));
     auto add = [&](const SectionPoint& p, double w) {
-      const Eigen::Vector3cd u = p.S.topRows<3>().cast<std::complex<double>>() * re;
-      const Eigen::Vector3cd th = p.S.bottomRows<3>().cast<std::complex<double>>() * re;
+      Vec3c u = p.S.topRows<3>().cast<std::complex<double>>() * re;
+      Vec3c th = p.S.bottomRows<3>().cast<std::complex<double>>() * re;
+      const Eigen::Vector3d x = p.X + p.S.topRows<3>() * qe;
+      for (int j = 0; j < model.hinge_count(); ++j) {
+        const std::complex<double> rj = r(model.HingeIndex(j));
+        u += rj * Vec3c(chain.ffr.n[j].cross(x - chain.ffr.o[j]).cast<std::complex<double>>());
+        th += rj * Vec3c(chain.ffr.n[j].cast<std::complex<double>>());
+      }
       const SectionMomentsFFR<double> sm =
           RotateSectionMoments<double>(p, Eigen::Vector3d(p.S.bottomRows<3>() * qe));
       const double m = w * p.I00;
@@ -119,9 +131,10 @@ SpanBasis SpanBasisAt(const Model& model, int element) {
   return b;
 }
 
-ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omega, int count) {
+ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omega, int count,
+                       int blade) {
   ModesResult res;
-  const Linearization lin = Linearize(model, q, SteadyFrameMotion(model, omega));
+  const Linearization lin = Linearize(model, q, SteadyDrive(model, omega, 1.0, blade));
   const Eigen::Index n = model.free_dofs();
   // Each oscillatory mode is a conjugate pair: ask for both, and some margin.
   const Eigen::Index nev = std::min<Eigen::Index>(2 * n - 2, 2 * count + 2);
@@ -176,17 +189,20 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
     m.frequency_hz = std::abs(l.imag()) / (2 * std::numbers::pi);
     m.damping_ratio = std::abs(l) > 0 ? -l.real() / std::abs(l) : 0.0;
     Eigen::VectorXcd r = z.col(i).head(n);
-    // Normalize: the largest nodal translation or rotation real and 1 (the differential
-    // DOFs, strains and twist rates, do not count).
+    // Normalize: the largest nodal translation, rotation or hinge angle real and 1 (the
+    // differential DOFs, strains and twist rates, do not count).
     Eigen::Index k = 0;
-    for (Eigen::Index j = 0; j < n; ++j)
-      if ((j + kNodeDofs) % 10 < kNodeDofs && std::abs(r(j)) > std::abs(r(k))) k = j;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const bool nodal = j >= model.flexible_dofs() || (j + kNodeDofs) % 10 < kNodeDofs;
+      if (nodal && std::abs(r(j)) > std::abs(r(k))) k = j;
+    }
     if (std::abs(r(k)) > 0) r /= r(k);
     m.energy = SplitEnergy(model, q, r);
     const double potential = std::abs(r.dot(lin.K * r));
     const double strain = std::abs(r.dot(lin.K_elastic * r));
     m.type = strain < 0.01 * potential ? "rigid" : TypeOf(m.energy);
     m.shape = std::move(r);
+    m.blade = blade;
     res.modes.push_back(std::move(m));
   }
   std::sort(res.modes.begin(), res.modes.end(),
@@ -195,6 +211,24 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
   res.M = lin.M;
   res.ok = true;
   return res;
+}
+
+ModesResult SolveRotorModes(const Model& model, const std::vector<Eigen::VectorXd>& q,
+                            double omega, int count) {
+  ModesResult all;
+  for (int b = 0; b < static_cast<int>(q.size()); ++b) {
+    ModesResult one = SolveModes(model, q[b], omega, count, b);
+    if (!one.ok) {
+      one.message += q.size() > 1 ? " (blade " + std::to_string(b + 1) + ")" : "";
+      return one;
+    }
+    for (Mode& m : one.modes) all.modes.push_back(std::move(m));
+    if (b == 0) all.M = std::move(one.M);
+  }
+  std::stable_sort(all.modes.begin(), all.modes.end(),
+                   [](const Mode& a, const Mode& b) { return a.frequency_hz < b.frequency_hz; });
+  all.ok = true;
+  return all;
 }
 
 }  // namespace rotorbeam

@@ -24,6 +24,7 @@ struct Mode {
   EnergyFractions energy;
   std::string type;             ///< flap | lag | torsion | axial | rigid
   Eigen::VectorXcd shape;       ///< free DOFs; largest nodal translation or rotation = 1
+  int blade = 0;                ///< which blade of the rotor
 };
 
 struct ModesResult {
@@ -43,7 +44,15 @@ struct SpanBasis {
 };
 SpanBasis SpanBasisAt(const Model& model, int element);
 
-/// The `count` lowest modes about the equilibrium q at rotor speed omega [rad/s].
-ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omega, int count);
+/// The `count` lowest modes of blade `blade` about its equilibrium q at rotor speed omega
+/// [rad/s].
+ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omega, int count,
+                       int blade = 0);
+
+/// The rotor's modes: with the hub's rotation prescribed the blades are uncoupled, so the
+/// rotor's modes are each blade's (`count` per blade, about its equilibrium q[b]), merged and
+/// sorted by frequency; N identical blades give N copies of each frequency.
+ModesResult SolveRotorModes(const Model& model, const std::vector<Eigen::VectorXd>& q,
+                            double omega, int count);
 
 }  // namespace rotorbeam

@@ -2,46 +2,24 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
-#include "rotorbeam/ffr/section_moments.h"
+#include "rotorbeam/ffr/point_loads.h"
 
 namespace rotorbeam {
 namespace {
 
-// int rho u_A x (B u_A) dA for a 3x3 matrix B, from U2 = int rho u_A u_A^T dA:
-// with C = B U2, (u x B u)_i = eps_ijk C_kj.
-template <typename T>
-Vec3<T> CrossMoment(const Mat3<T>& B, const Mat3<T>& U2) {
-  const Mat3<T> C = B * U2;
-  return Vec3<T>(C(2, 1) - C(1, 2), C(0, 2) - C(2, 0), C(1, 0) - C(0, 1));
-}
-
-// Eq. (15) plus the alpha term, and eq. (14), at one section point: the inertial and
-// gravitational force and moment (about the reference point) of the section's particles,
-// from the reference point's displacement u_m (FFR, from the origin), the flexible rotation
-// theta, their rates du_m and omega_flex. (1) acceleration of the reference point
-// a + (alpha~ + omega~ omega~) u_m + 2 omega~ u_m'; (2) force int rho (g - acc) dA; (3) moment
-// int rho u_A~ (g - acc) dA, for the complemented S only (the projection with
-// S^T = S_tra^T + S_rot^T u_A~, since u_A~^T = -u_A~); the gravity moment always.
+// The section's loads (point_loads.h) as the 6-vector (force, moment) that S^T projects: the
+// inertial moment for the complemented S only (S^T = S_tra^T + S_rot^T u_A~, since
+// u_A~^T = -u_A~); the gravity moment always.
 template <typename T>
 Eigen::Matrix<T, 6, 1> PointLoads(const SectionPoint& p, const Vec3<T>& u_m, const Vec3<T>& theta,
                                   const Vec3<T>& du_m, const Vec3<T>& omega_flex,
                                   const FrameMotion& m, ShapeFunctions sf) {
-  const Mat3<T> W = Skew<double>(m.omega).cast<T>();
-  const Mat3<T> B = (Skew<double>(m.alpha) + Skew<double>(m.omega) * Skew<double>(m.omega))
-                        .cast<T>();
-  const Vec3<T> a = m.a.cast<T>(), g = m.g.cast<T>();
-  const SectionMomentsFFR<T> sm = RotateSectionMoments<T>(p, theta);
-  const T I00(p.I00);
-  const Vec3<T> acc = a + B * u_m + T(2) * (W * du_m);                                 // (1)
+  const FrameMotionT<T> mt{m.a.cast<T>(), m.omega.cast<T>(), m.alpha.cast<T>(), m.g.cast<T>()};
+  const SectionLoads<T> l = CalcSectionLoads<T>(p, u_m, theta, du_m, omega_flex, mt);
   Eigen::Matrix<T, 6, 1> out;
-  out.template head<3>() =
-      I00 * (g - acc) - B * sm.s1 - T(2) * (W * omega_flex.cross(sm.s1));             // (2)
-  Vec3<T> mom = sm.s1.cross(g);
-  if (sf == ShapeFunctions::complemented) {
-    mom -= sm.s1.cross(acc) + CrossMoment<T>(B, sm.U2) +                             // (3)
-           T(2) * CrossMoment<T>(Mat3<T>(W * Skew<T>(omega_flex)), sm.U2);
-  }
-  out.template tail<3>() = mom;
+  out.template head<3>() = l.force;
+  out.template tail<3>() = l.moment_gravity;
+  if (sf == ShapeFunctions::complemented) out.template tail<3>() += l.moment_inertial;
   return out;
 }
 

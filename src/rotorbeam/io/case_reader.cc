@@ -46,6 +46,8 @@ constexpr std::size_t kMaxRootSteps = 1000;
 constexpr std::size_t kMaxAxisPoints = 10000;
 constexpr std::size_t kMaxSections = 100000;
 constexpr std::size_t kMaxPointMasses = 10000;
+constexpr std::size_t kMaxLoads = 10000;
+constexpr std::size_t kMaxDampingRatios = 1000;
 constexpr std::size_t kMaxMeshNodes = 10001;
 constexpr std::size_t kMaxProfilePoints = 100000;
 constexpr int kMaxElements = 10000;
@@ -259,7 +261,12 @@ class Reader {
   SectionStation ReadSection(const YAML::Node& node, const std::string& path) const;
   std::vector<PointMass> ReadPointMasses(const YAML::Node& node, const std::string& path,
                                          double length) const;
+  std::vector<ExternalLoad> ReadLoads(const YAML::Node& node, const std::string& path,
+                                      double length) const;
+  TimeFunction ReadTimeFunction(const YAML::Node& node, const std::string& path) const;
   MeshSpec ReadMesh(const YAML::Node& node, const std::string& path, double length) const;
+  StructuralDampingSpec ReadStructuralDamping(const YAML::Node& node,
+                                              const std::string& path) const;
   ModelOptions ReadModel(const YAML::Node& node, const std::string& path) const;
   double ReadArcLength(const YAML::Node& node, const std::string& path, double length) const;
 
@@ -681,14 +688,15 @@ RigidBodySpec Reader::ReadRigidBody(const YAML::Node& node, const std::string& p
 }
 
 BladeSpec Reader::ReadBlade(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path, {"axis", "sections", "point_masses", "mesh"},
-              "a map with the keys axis, sections, point_masses, mesh");
+  const Map m(*this, node, path, {"axis", "sections", "point_masses", "loads", "mesh"},
+              "a map with the keys axis, sections, point_masses, loads, mesh");
   BladeSpec blade;
   const double length = ReadAxis(m.Required("axis"), m.Path("axis"), &blade.axis);
   blade.sections = ReadSections(m.Required("sections"), m.Path("sections"), length);
   if (const YAML::Node* n = m.Find("point_masses")) {
     blade.point_masses = ReadPointMasses(*n, m.Path("point_masses"), length);
   }
+  if (const YAML::Node* n = m.Find("loads")) blade.loads = ReadLoads(*n, m.Path("loads"), length);
   blade.mesh = ReadMesh(m.Required("mesh"), m.Path("mesh"), length);
   return blade;
 }
@@ -941,9 +949,117 @@ MeshSpec Reader::ReadMesh(const YAML::Node& node, const std::string& path, doubl
   return mesh;
 }
 
+std::vector<ExternalLoad> Reader::ReadLoads(const YAML::Node& node, const std::string& path,
+                                            double length) const {
+  CheckList(node, path, 0, kMaxLoads, "loads");
+  std::vector<ExternalLoad> loads;
+  loads.reserve(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const Map m(*this, node[i], Index(path, i), {"s", "force", "moment", "time"},
+                "a load (a map with the keys s, force, moment, time)");
+    ExternalLoad load;
+    load.s = ReadArcLength(m.Required("s"), m.Path("s"), length);
+    if (const YAML::Node* n = m.Find("force")) load.force = ReadVector<3>(*n, m.Path("force"));
+    if (const YAML::Node* n = m.Find("moment")) load.moment = ReadVector<3>(*n, m.Path("moment"));
+    if (const YAML::Node* n = m.Find("time")) load.time = ReadTimeFunction(*n, m.Path("time"));
+    loads.push_back(load);
+  }
+  return loads;
+}
+
+TimeFunction Reader::ReadTimeFunction(const YAML::Node& node, const std::string& path) const {
+  const Map m(*this, node, path, {"type", "start", "duration", "points"},
+              "a time function (a map with the key type and start, duration or points)");
+  TimeFunction f;
+  f.type = ReadEnum<TimeFunction::Type>(m.Required("type"), m.Path("type"),
+                                        {{"constant", TimeFunction::Type::constant},
+                                         {"step", TimeFunction::Type::step},
+                                         {"pulse", TimeFunction::Type::pulse},
+                                         {"table", TimeFunction::Type::table}});
+  std::vector<std::string_view> allowed = {"type"};
+  if (f.type == TimeFunction::Type::step) allowed = {"type", "start"};
+  if (f.type == TimeFunction::Type::pulse) allowed = {"type", "start", "duration"};
+  if (f.type == TimeFunction::Type::table) allowed = {"type", "points"};
+  for (const Map::Entry& entry : m.entries()) {
+    if (!Contains(allowed, entry.key)) {
+      Fail(entry.key_node, m.Path(entry.key),
+           fmt::format("key '{}' does not belong to a time function of this type (expected "
+                       "one of: {})",
+                       entry.key, JoinKeys(allowed)));
+    }
+  }
+  if (f.type == TimeFunction::Type::step || f.type == TimeFunction::Type::pulse) {
+    f.start = ReadNumber(m.Required("start"), m.Path("start"), Bound::non_negative);
+  }
+  if (f.type == TimeFunction::Type::pulse) {
+    f.duration = ReadNumber(m.Required("duration"), m.Path("duration"), Bound::positive);
+  }
+  if (f.type != TimeFunction::Type::table) return f;
+  const YAML::Node& points = m.Required("points");
+  const std::string points_path = m.Path("points");
+  CheckList(points, points_path, 1, kMaxProfilePoints, "points [t, factor]");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const YAML::Node point = points[i];
+    const std::string point_path = Index(points_path, i);
+    if (!point.IsSequence() || point.size() != 2) {
+      Fail(point, point_path,
+           fmt::format("expected a point [t, factor] (a list of 2 numbers), got {}",
+                       Describe(point)));
+    }
+    const double t = ReadNumber(point[0], Index(point_path, 0), Bound::non_negative);
+    const double factor = ReadNumber(point[1], Index(point_path, 1), Bound::any);
+    if (!f.table.empty() && !(t > f.table.back().first)) {
+      Fail(point[0], Index(point_path, 0),
+           fmt::format("expected times t increasing strictly, got {} after {}", t,
+                       f.table.back().first));
+    }
+    f.table.emplace_back(t, factor);
+  }
+  return f;
+}
+
+StructuralDampingSpec Reader::ReadStructuralDamping(const YAML::Node& node,
+                                                    const std::string& path) const {
+  const Map m(*this, node, path, {"type", "beta", "ratios"},
+              "a map with the keys type and beta (stiffness_proportional) or ratios (modal)");
+  StructuralDampingSpec d;
+  d.type = ReadEnum<StructuralDampingSpec::Type>(
+      m.Required("type"), m.Path("type"),
+      {{"none", StructuralDampingSpec::Type::none},
+       {"stiffness_proportional", StructuralDampingSpec::Type::stiffness_proportional},
+       {"modal", StructuralDampingSpec::Type::modal}});
+  std::vector<std::string_view> allowed = {"type"};
+  if (d.type == StructuralDampingSpec::Type::stiffness_proportional) allowed = {"type", "beta"};
+  if (d.type == StructuralDampingSpec::Type::modal) allowed = {"type", "ratios"};
+  for (const Map::Entry& entry : m.entries()) {
+    if (!Contains(allowed, entry.key)) {
+      Fail(entry.key_node, m.Path(entry.key),
+           fmt::format("key '{}' does not belong to structural damping of this type (expected "
+                       "one of: {})",
+                       entry.key, JoinKeys(allowed)));
+    }
+  }
+  if (d.type == StructuralDampingSpec::Type::stiffness_proportional) {
+    d.beta = ReadNumber(m.Required("beta"), m.Path("beta"), Bound::non_negative);
+  }
+  if (d.type == StructuralDampingSpec::Type::modal) {
+    const YAML::Node& ratios = m.Required("ratios");
+    CheckList(ratios, m.Path("ratios"), 1, kMaxDampingRatios, "damping ratios");
+    for (std::size_t i = 0; i < ratios.size(); ++i) {
+      const double zeta = ReadNumber(ratios[i], Index(m.Path("ratios"), i), Bound::non_negative);
+      if (zeta >= 1.0) {
+        Fail(ratios[i], Index(m.Path("ratios"), i),
+             fmt::format("expected a damping ratio below 1 (underdamped), got {}", zeta));
+      }
+      d.ratios.push_back(zeta);
+    }
+  }
+  return d;
+}
+
 ModelOptions Reader::ReadModel(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path, {"shape_functions", "geometric_stiffness"},
-              "a map with the keys shape_functions, geometric_stiffness");
+  const Map m(*this, node, path, {"shape_functions", "geometric_stiffness", "structural_damping"},
+              "a map with the keys shape_functions, geometric_stiffness, structural_damping");
   ModelOptions model;
   if (const YAML::Node* n = m.Find("shape_functions")) {
     model.shape_functions =
@@ -953,6 +1069,9 @@ ModelOptions Reader::ReadModel(const YAML::Node& node, const std::string& path) 
   }
   if (const YAML::Node* n = m.Find("geometric_stiffness")) {
     model.geometric_stiffness = ReadBool(*n, m.Path("geometric_stiffness"));
+  }
+  if (const YAML::Node* n = m.Find("structural_damping")) {
+    model.structural_damping = ReadStructuralDamping(*n, m.Path("structural_damping"));
   }
   return model;
 }

@@ -39,6 +39,7 @@ nlohmann::json ToJson(const EquilibriumSummary& eq, const ModesResult& modes) {
           rev_hz > 0 ? nlohmann::json(m.frequency_hz / rev_hz) : nlohmann::json(nullptr)},
          {"damping_ratio", m.damping_ratio},
          {"type", m.type},
+         {"blade", m.blade + 1},
          {"energy_fractions", Fractions(m.energy)}});
   }
   return {{"omega", eq.omega}, {"equilibrium", ToJson(eq)}, {"modes", list}};

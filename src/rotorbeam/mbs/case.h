@@ -63,6 +63,24 @@ struct PointMass {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< (zeta, xi, eta) in the section frame
 };
 
+/// How an external load varies in time (`blade.loads[i].time`): a factor on its force and
+/// moment. Static analyses take the factor at t = 0.
+struct TimeFunction {
+  enum class Type { constant, step, pulse, table };
+  Type type = Type::constant;
+  double start = 0.0;     ///< [s] step and pulse: the factor is 1 from here on
+  double duration = 0.0;  ///< [s] pulse: ... for this long, then 0 again
+  std::vector<std::pair<double, double>> table;  ///< (t [s], factor), linear, held outside
+};
+
+/// An external force and moment at a station of the blade (paper eq. 16), FFR components.
+struct ExternalLoad {
+  double s = 0.0;  ///< [m] arc length
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< [N]
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< [N m]
+  TimeFunction time;
+};
+
 struct MeshSpec {
   int elements = 0;             ///< uniform elements, or 0 when nodes_s is given
   std::vector<double> nodes_s;  ///< explicit node arc lengths
@@ -72,12 +90,22 @@ struct BladeSpec {
   std::vector<AxisPoint> axis;
   std::vector<SectionStation> sections;
   std::vector<PointMass> point_masses;
+  std::vector<ExternalLoad> loads;
   MeshSpec mesh;
+};
+
+/// Structural damping D_ff of eq. (1) (`model.structural_damping`); the paper uses none.
+struct StructuralDampingSpec {
+  enum class Type { none, stiffness_proportional, modal };
+  Type type = Type::none;
+  double beta = 0.0;           ///< [s] stiffness_proportional: D_ff = beta K_ff(0)
+  std::vector<double> ratios;  ///< modal: damping ratios of the lowest clamped modes at rest
 };
 
 struct ModelOptions {
   ShapeFunctions shape_functions = ShapeFunctions::complemented;
   bool geometric_stiffness = true;
+  StructuralDampingSpec structural_damping;
 };
 
 struct Case {

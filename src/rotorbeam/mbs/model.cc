@@ -6,6 +6,7 @@
 
 #include "rotorbeam/math/rotation.h"
 #include "rotorbeam/mbs/input_error.h"
+#include "rotorbeam/mbs/structural_damping.h"
 #include "rotorbeam/section/section_table.h"
 
 namespace rotorbeam {
@@ -91,32 +92,6 @@ std::vector<double> PlaceNodes(const MeshSpec& mesh, double length,
   return nodes;
 }
 
-// Pose of the blade root frame in the hub frame from the rigid steps of the root chain.
-void ApplyRootChain(const Case& c, Model* m) {
-  for (size_t i = 0; i < c.root.size(); ++i) {
-    const RootStep& step = c.root[i];
-    switch (step.kind) {
-      case RootStep::Kind::offset:
-        m->p_HF += m->R_HF * step.offset;
-        break;
-      case RootStep::Kind::rotate: {
-        const double a = step.angle_deg * kDeg;
-        // SPEC.md signs: pitch LE up about +x; cone tip up = about -y; sweep tip aft = about -z
-        const Eigen::Matrix3d R = step.rotate == RotateAxis::pitch  ? RotX(a)
-                                  : step.rotate == RotateAxis::cone ? RotY(-a)
-                                                                    : RotZ(-a);
-        m->R_HF = m->R_HF * R;
-        break;
-      }
-      case RootStep::Kind::hinge:
-      case RootStep::Kind::rigid_body:
-        throw InputError(c.source, "root[" + std::to_string(i) + "]",
-                         "hinges and rigid bodies in the root chain are not supported by this "
-                         "version (only offset and rotate)");
-    }
-  }
-}
-
 }  // namespace
 
 Model BuildModel(const Case& c) {
@@ -124,7 +99,11 @@ Model BuildModel(const Case& c) {
   m.name = c.name;
   m.rotor = c.rotor;
   m.options = c.model;
-  ApplyRootChain(c, &m);
+  m.chain = MakeRootChain(c.root, c.source);
+  const std::vector<double> zero(m.chain.hinges.size(), 0.0);
+  const ChainState<double> pose = EvaluateChain<double>(m.chain, {}, zero, zero, zero);
+  m.R_HF = pose.ffr.R;
+  m.p_HF = pose.ffr.p;
 
   const Polyline axis(c.blade.axis);
   const SectionTable table(c.blade.sections);
@@ -163,16 +142,18 @@ Model BuildModel(const Case& c) {
     m.blade_mass += pm.mass;
   }
   for (BeamElement& el : m.elements) FinalizeElement(&el);
+  for (const ExternalLoad& l : c.blade.loads) AddPointLoad(&m, l.s, l.force, l.moment, l.time);
+  m.D_ff = AssembleStructuralDamping(m, c.source);
   return m;
 }
 
 void AddPointLoad(Model* model, double s, const Eigen::Vector3d& force,
-                  const Eigen::Vector3d& moment) {
+                  const Eigen::Vector3d& moment, const TimeFunction& time) {
   size_t e = 0;
   while (e + 1 < model->elements.size() && s > model->elements[e].s1) ++e;
   const BeamElement& el = model->elements[e];
   model->loads.push_back({static_cast<int>(e), std::clamp((s - el.s0) / el.L, 0.0, 1.0), force,
-                          moment});
+                          moment, time});
 }
 
 }  // namespace rotorbeam

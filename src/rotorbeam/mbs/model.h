@@ -5,14 +5,18 @@
 // Blade DOFs: the full vector holds, per node i, its 6 DOFs at 10 i and, per element e, its
 // 4 differential DOFs at 10 e + 6, so element e's 16 DOFs are the contiguous block at 10 e.
 // The root node is clamped to the floating frame (the FFR is the frame at the end of the
-// root chain), so the free DOFs are the full ones less the first 6.
+// root chain), so the flexible DOFs are the full ones less the first 6. The blade's
+// generalized coordinates z ("free DOFs") are the flexible DOFs followed by the hinge angles
+// of its root chain: a banded block bordered by a few rows.
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <string>
 #include <vector>
 
 #include "rotorbeam/beam/beam_element.h"
 #include "rotorbeam/mbs/case.h"
+#include "rotorbeam/mbs/root_chain.h"
 
 namespace rotorbeam {
 
@@ -22,13 +26,16 @@ struct PointLoad {
   double x = 0;  ///< zeta / L on the element
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< [N]
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< [N m]
+  TimeFunction time;  ///< factor on force and moment over time
 };
 
 struct Model {
   std::string name;
   Rotor rotor;
   ModelOptions options;
-  /// Pose of the FFR (blade root frame) in the hub frame H: R_HF maps FFR components to H.
+  RootChain chain;
+  /// Pose of the FFR (blade root frame) in the hub frame H with all hinge angles zero: R_HF
+  /// maps FFR components to H.
   Eigen::Matrix3d R_HF = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p_HF = Eigen::Vector3d::Zero();  ///< [m] FFR origin in H
   std::vector<double> node_s;                      ///< arc length of each node [m]
@@ -36,10 +43,18 @@ struct Model {
   std::vector<PointLoad> loads;
   double blade_mass = 0;  ///< [kg] sections and point masses
   double axis_length = 0;  ///< [m] arc length of the reference axis
+  /// Structural damping D_ff of eq. (1) on the flexible DOFs; 0 x 0 when there is none.
+  Eigen::SparseMatrix<double> D_ff;
 
   int element_count() const { return static_cast<int>(elements.size()); }
   int full_dofs() const { return 10 * element_count() + kNodeDofs; }
-  int free_dofs() const { return full_dofs() - kNodeDofs; }
+  int flexible_dofs() const { return full_dofs() - kNodeDofs; }
+  int hinge_count() const { return chain.hinge_count(); }
+  /// Size of one blade's generalized coordinates z = (flexible DOFs, hinge angles).
+  int free_dofs() const { return flexible_dofs() + hinge_count(); }
+  /// Index of hinge j's angle in z.
+  int HingeIndex(int j) const { return flexible_dofs() + j; }
+  int blade_count() const { return rotor.blades; }
   /// Full index of element e's first DOF.
   static int ElementOffset(int e) { return 10 * e; }
   /// Full index of node i's first DOF.
@@ -48,11 +63,11 @@ struct Model {
 
 /// Discretizes the case: nodes at every property jump and axis vertex (inserted, or the
 /// nearest mesh node moved there), elements with their section points and point masses.
-/// Throws InputError for what the reader cannot know (unsupported root chain entries).
+/// Throws InputError for what the reader cannot know (too many hinges).
 Model BuildModel(const Case& c);
 
 /// Adds a force and moment (FFR) at arc length s [m] of the blade (eq. 16).
 void AddPointLoad(Model* model, double s, const Eigen::Vector3d& force,
-                  const Eigen::Vector3d& moment);
+                  const Eigen::Vector3d& moment, const TimeFunction& time = {});
 
 }  // namespace rotorbeam

@@ -23,7 +23,7 @@ TEST(BladeSystem, TangentStiffnessMatchesCentralDifferencesOfTheResidual) {
     Case c = testing::GeneralBladeCase();
     c.model.shape_functions = sf;
     const Model m = BuildModel(c);
-    const FrameMotion mo = SteadyFrameMotion(m, c.rotor.omega);
+    const BladeDrive mo = SteadyDrive(m, c.rotor.omega);
     const Eigen::VectorXd q = SomeState(m.free_dofs());
     const Linearization lin = Linearize(m, q, mo);
     const Eigen::MatrixXd K = lin.K;
@@ -45,7 +45,7 @@ TEST(BladeSystem, MassMatrixIsSymmetricPositiveDefinite) {
   const Case c = testing::GeneralBladeCase();
   const Model m = BuildModel(c);
   const Linearization lin =
-      Linearize(m, SomeState(m.free_dofs()), SteadyFrameMotion(m, c.rotor.omega));
+      Linearize(m, SomeState(m.free_dofs()), SteadyDrive(m, c.rotor.omega));
   const Eigen::MatrixXd M = lin.M;
   EXPECT_LT((M - M.transpose()).norm(), 1e-14 * M.norm());
   Eigen::LLT<Eigen::MatrixXd> llt(M);
@@ -57,7 +57,7 @@ TEST(BladeSystem, GyroscopicMatrixOfTheComplementedFormulationIsSkew) {
   const Case c = testing::GeneralBladeCase();
   const Model m = BuildModel(c);
   const Linearization lin =
-      Linearize(m, SomeState(m.free_dofs()), SteadyFrameMotion(m, c.rotor.omega));
+      Linearize(m, SomeState(m.free_dofs()), SteadyDrive(m, c.rotor.omega));
   const Eigen::MatrixXd D = lin.D;
   EXPECT_GT(D.norm(), 0.0);
   EXPECT_LT((D + D.transpose()).norm(), 1e-12 * D.norm());
@@ -67,7 +67,7 @@ TEST(BladeSystem, NonRotatingTangentStiffnessIsSymmetric) {
   Case c = testing::GeneralBladeCase(0.0);
   c.rotor.gravity.setZero();
   const Model m = BuildModel(c);
-  const Linearization lin = Linearize(m, SomeState(m.free_dofs()), SteadyFrameMotion(m, 0.0));
+  const Linearization lin = Linearize(m, SomeState(m.free_dofs()), SteadyDrive(m, 0.0));
   const Eigen::MatrixXd K = lin.K;
   EXPECT_LT((K - K.transpose()).norm(), 1e-10 * K.norm());
 }
@@ -79,8 +79,8 @@ TEST(BladeSystem, EquilibriumOfTheGeneralBladeConverges) {
     const Model m = BuildModel(c);
     const EquilibriumResult eq = SolveEquilibrium(m, c.rotor.omega);
     ASSERT_TRUE(eq.converged) << eq.message;
-    const FrameMotion mo = SteadyFrameMotion(m, c.rotor.omega);
-    const double scale = CalcResidual(m, eq.q, FrameMotion{}, 0.0).norm();
+    const BladeDrive mo = SteadyDrive(m, c.rotor.omega);
+    const double scale = CalcResidual(m, eq.q, SteadyDrive(m, 0.0, 0.0)).norm();
     EXPECT_LT(CalcResidual(m, eq.q, mo).norm(), 1e-9 * scale);
   }
 }
@@ -99,7 +99,7 @@ TEST(BladeSystem, RootLoadsBalanceTheCentrifugalForceOfARigidlySpinningBlade) {
   const Model m = BuildModel(c);
   const EquilibriumResult eq = SolveEquilibrium(m, 30.0);
   ASSERT_TRUE(eq.converged);
-  const RootLoads r = CalcRootLoads(m, eq.q, SteadyFrameMotion(m, 30.0));
+  const RootLoads r = CalcRootLoads(m, eq.q, SteadyDrive(m, 30.0));
   const double expected = b.I00 * b.length * 900.0 * (0.5 + 0.5 * b.length);
   EXPECT_NEAR(r.force(0), expected, 1e-6 * expected);
   EXPECT_LT(r.force.tail<2>().norm(), 1e-6 * expected);

@@ -1,0 +1,91 @@
+// The blade on its root chain (hinges with springs and dampers, a rigid body, structural
+// damping): the Jacobians K, D, M of the residual against central differences, in a moving
+// state with a spinning-up hub, and the structure of M.
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "rotorbeam/analysis/blade_system.h"
+#include "support/test_cases.h"
+
+namespace rotorbeam {
+namespace {
+
+Eigen::VectorXd Wavy(int n, double amplitude, double phase) {
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i) q(i) = amplitude * std::sin(0.7 * i + phase);
+  return q;
+}
+
+struct MovingState {
+  Model model;
+  Eigen::VectorXd z, zd, zdd;
+  BladeDrive drive;
+};
+
+MovingState SomeMovingState() {
+  MovingState s{BuildModel(testing::ArticulatedBladeCase()), {}, {}, {}, {}};
+  const int n = s.model.free_dofs();
+  s.z = Wavy(n, 1e-3, 0.3);
+  s.zd = Wavy(n, 2e-2, 1.1);
+  s.zdd = Eigen::VectorXd::Zero(n);
+  for (int j = 0; j < s.model.hinge_count(); ++j) {
+    s.z(s.model.HingeIndex(j)) = 0.05 * (j + 1);
+    s.zd(s.model.HingeIndex(j)) = -0.4 * (j + 1);
+  }
+  s.drive.omega = 40.0;
+  s.drive.omega_dot = 15.0;
+  s.drive.azimuth = 0.7;  // gravity at an angle to the blade
+  s.drive.time = 0.1;
+  return s;
+}
+
+// Central differences of R in the coordinate set `which` (0: z, 1: z', 2: z'').
+Eigen::MatrixXd Differences(const MovingState& s, int which) {
+  const int n = s.model.free_dofs();
+  Eigen::MatrixXd fd(n, n);
+  const double h = which == 0 ? 1e-7 : which == 1 ? 1e-2 : 1.0;
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd v[2][3] = {{s.z, s.zd, s.zdd}, {s.z, s.zd, s.zdd}};
+    v[0][which](j) += h;
+    v[1][which](j) -= h;
+    const Eigen::VectorXd rp =
+        EvaluateBlade(s.model, v[0][0], v[0][1], v[0][2], s.drive, Jacobians::none).residual;
+    const Eigen::VectorXd rm =
+        EvaluateBlade(s.model, v[1][0], v[1][1], v[1][2], s.drive, Jacobians::none).residual;
+    fd.col(j) = (rp - rm) / (2 * h);
+  }
+  return fd;
+}
+
+TEST(Multibody, JacobiansMatchCentralDifferencesWithHingesAndARigidBody) {
+  const MovingState s = SomeMovingState();
+  ASSERT_EQ(s.model.hinge_count(), 3);
+  const Linearization lin = EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::all);
+  const Eigen::VectorXd r0 =
+      EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::none).residual;
+  EXPECT_LT((lin.residual - r0).norm(), 1e-12 * r0.norm());
+  const Eigen::MatrixXd K = lin.K, D = lin.D, M = lin.M;
+  // K by h = 1e-7 (truncation and round-off both ~1e-7 relative). R is quadratic in z' and
+  // linear in z'', so central differences have no truncation error there: large steps
+  // (1e-2, 1) leave only the round-off of R (|R| ~ 1e4 N), ~1e-10 relative.
+  EXPECT_LT((K - Differences(s, 0)).norm(), 1e-6 * K.norm());
+  EXPECT_LT((D - Differences(s, 1)).norm(), 1e-9 * D.norm());
+  EXPECT_LT((M - Differences(s, 2)).norm(), 1e-9 * M.norm());
+  // the hinge rows and columns are really there
+  const int nf = s.model.flexible_dofs();
+  EXPECT_GT(K.bottomRows(3).norm(), 0.0);
+  EXPECT_GT(M.bottomRightCorner(3, 3).norm(), 0.0);
+  EXPECT_GT(M.topRightCorner(nf, 3).norm(), 0.0);
+}
+
+TEST(Multibody, MassMatrixWithHingesIsSymmetricPositiveDefinite) {
+  const MovingState s = SomeMovingState();
+  const Eigen::MatrixXd M =
+      EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::all).M;
+  EXPECT_LT((M - M.transpose()).norm(), 1e-13 * M.norm());
+  EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(M).info(), Eigen::Success);
+}
+
+}  // namespace
+}  // namespace rotorbeam

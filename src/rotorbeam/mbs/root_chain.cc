@@ -1,0 +1,66 @@
+#include "rotorbeam/mbs/root_chain.h"
+
+#include <numbers>
+
+#include "rotorbeam/mbs/input_error.h"
+
+namespace rotorbeam {
+
+RootChain MakeRootChain(const std::vector<RootStep>& root, const std::string& source) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  RootChain chain;
+  int count[3] = {0, 0, 0};
+  for (size_t i = 0; i < root.size(); ++i) {
+    const RootStep& step = root[i];
+    const std::string path = "root[" + std::to_string(i) + "]";
+    RootChain::Step s;
+    switch (step.kind) {
+      case RootStep::Kind::offset:
+        s.kind = RootChain::Step::Kind::offset;
+        s.offset = step.offset;
+        break;
+      case RootStep::Kind::rotate: {
+        const double a = step.angle_deg * kDeg;
+        // SPEC.md signs: pitch LE up about +x; cone tip up = about -y; sweep tip aft = about -z
+        s.kind = RootChain::Step::Kind::rotate;
+        s.rotation = step.rotate == RotateAxis::pitch  ? RotX(a)
+                     : step.rotate == RotateAxis::cone ? RotY(-a)
+                                                       : RotZ(-a);
+        break;
+      }
+      case RootStep::Kind::hinge: {
+        if (chain.hinge_count() == kMaxHinges) {
+          throw InputError(source, path,
+                           "at most " + std::to_string(kMaxHinges) + " hinges per blade");
+        }
+        // The same signs as the rigid rotations: flap tip up (-y), lag tip aft (-z), pitch
+        // leading edge up (+x).
+        static const char* kNames[] = {"flap", "lag", "pitch"};
+        const int k = static_cast<int>(step.hinge);
+        ChainHinge h;
+        h.name = kNames[k];
+        if (++count[k] > 1) h.name += "_" + std::to_string(count[k]);
+        h.key_path = path;
+        h.axis = step.hinge == HingeAxis::flap  ? Eigen::Vector3d(0, -1, 0)
+                 : step.hinge == HingeAxis::lag ? Eigen::Vector3d(0, 0, -1)
+                                                : Eigen::Vector3d(1, 0, 0);
+        h.stiffness = step.stiffness;
+        h.damping = step.damping;
+        h.neutral = step.neutral_deg * kDeg;
+        s.kind = RootChain::Step::Kind::hinge;
+        s.index = chain.hinge_count();
+        chain.hinges.push_back(h);
+        break;
+      }
+      case RootStep::Kind::rigid_body:
+        s.kind = RootChain::Step::Kind::body;
+        s.index = static_cast<int>(chain.bodies.size());
+        chain.bodies.push_back({step.rigid_body, path});
+        break;
+    }
+    chain.steps.push_back(s);
+  }
+  return chain;
+}
+
+}  // namespace rotorbeam

@@ -1,0 +1,139 @@
+#pragma once
+// The root chain of one blade (SPEC.md `root`): a tree branch from the hub to the blade's
+// floating frame of rigid offsets, rigid rotations, revolute hinges with springs and dampers,
+// and rigid bodies, in relative (minimal) coordinates: one angle beta_j per hinge
+// (DESIGN.md "Multibody system").
+//
+// The kinematics are recursive, each frame's quantities in its own components: angular
+// velocity omega and acceleration alpha, origin velocity v and acceleration a (absolute,
+// the hub centre fixed), gravity g, and, for each hinge upstream, its axis n_j and a point o_j
+// on it. They are templates so that automatic differentiation gives the velocity Jacobians
+// (partial velocities) and the terms linear in beta'' that make the mass matrix rows of eq. (1).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "rotorbeam/math/rotation.h"
+#include "rotorbeam/mbs/case.h"
+
+namespace rotorbeam {
+
+struct ChainHinge {
+  std::string name;          ///< "flap", "lag", "pitch" (a second of a kind: "flap_2")
+  std::string key_path;      ///< `root[i]`
+  Eigen::Vector3d axis;      ///< signed unit axis in the hinge frame (SPEC.md angle signs)
+  double stiffness = 0;      ///< [N m/rad]
+  double damping = 0;        ///< [N m s/rad]
+  double neutral = 0;        ///< [rad]
+};
+
+struct ChainBody {
+  RigidBodySpec spec;
+  std::string key_path;
+};
+
+struct RootChain {
+  struct Step {
+    enum class Kind { offset, rotate, hinge, body };
+    Kind kind = Kind::offset;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();       ///< Kind::offset [m]
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< Kind::rotate
+    int index = 0;                                           ///< hinge or body index
+  };
+  std::vector<Step> steps;
+  std::vector<ChainHinge> hinges;
+  std::vector<ChainBody> bodies;
+
+  int hinge_count() const { return static_cast<int>(hinges.size()); }
+};
+
+/// The most hinges one blade's chain may have.
+constexpr int kMaxHinges = 4;
+
+/// The chain of `root` (validated by the reader); throws InputError past kMaxHinges.
+RootChain MakeRootChain(const std::vector<RootStep>& root, const std::string& source);
+
+/// Kinematic state of one frame of the chain, in its own components.
+template <typename T>
+struct ChainFrame {
+  Vec3<T> omega, alpha, v, a, g;
+  Mat3<T> R;  ///< orientation in the blade's hub frame (frame components -> hub components)
+  Vec3<T> p;  ///< origin in the blade's hub frame [m]
+  std::vector<Vec3<T>> n, o;  ///< axis and point of each upstream hinge, in this frame
+};
+
+template <typename T>
+struct ChainState {
+  ChainFrame<T> ffr;                  ///< the blade's floating frame (end of the chain)
+  std::vector<ChainFrame<T>> bodies;  ///< the frame each rigid body is fixed in
+};
+
+/// The hub's motion for one blade: it spins at omega (rate omega_dot) about +z; the blade
+/// sits at azimuth psi, which turns the inertial gravity g_inertial into hub components.
+struct HubMotion {
+  double omega = 0, omega_dot = 0, psi = 0;
+  Eigen::Vector3d g_inertial = Eigen::Vector3d::Zero();
+};
+
+/// The chain's frames for hinge angles beta, rates beta_d and accelerations beta_dd.
+template <typename T>
+ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
+                            const std::vector<T>& beta, const std::vector<T>& beta_d,
+                            const std::vector<T>& beta_dd) {
+  ChainFrame<T> f;
+  f.omega = Vec3<T>(T(0), T(0), T(hub.omega));
+  f.alpha = Vec3<T>(T(0), T(0), T(hub.omega_dot));
+  f.v = Vec3<T>::Zero();
+  f.a = Vec3<T>::Zero();
+  f.g = (RotZ(hub.psi).transpose() * hub.g_inertial).cast<T>();
+  f.R = Mat3<T>::Identity();
+  f.p = Vec3<T>::Zero();
+  ChainState<T> out;
+  // Every vector turns into the child's components by R^T.
+  auto rotate = [](ChainFrame<T>* x, const Mat3<T>& R) {
+    const Mat3<T> Rt = R.transpose();
+    x->omega = Rt * x->omega;
+    x->alpha = Rt * x->alpha;
+    x->v = Rt * x->v;
+    x->a = Rt * x->a;
+    x->g = Rt * x->g;
+    for (auto& n : x->n) n = Rt * n;
+    for (auto& o : x->o) o = Rt * o;
+    x->R = x->R * R;
+  };
+  for (const RootChain::Step& s : chain.steps) {
+    switch (s.kind) {
+      case RootChain::Step::Kind::offset: {
+        const Vec3<T> d = s.offset.cast<T>();
+        f.v += f.omega.cross(d);
+        f.a += f.alpha.cross(d) + f.omega.cross(f.omega.cross(d));
+        for (auto& o : f.o) o -= d;
+        f.p += f.R * d;
+        break;
+      }
+      case RootChain::Step::Kind::rotate:
+        rotate(&f, s.rotation.cast<T>());
+        break;
+      case RootChain::Step::Kind::hinge: {
+        const Vec3<T> n = chain.hinges[s.index].axis.cast<T>();
+        const T& b = beta[s.index];
+        rotate(&f, RotationFromVector<T>(Vec3<T>(n * b)));
+        // The axis is the same in parent and child: omega_c = omega_p + n beta',
+        // alpha_c = alpha_p + omega_p x n beta' + n beta''.
+        f.alpha += f.omega.cross(n * beta_d[s.index]) + n * beta_dd[s.index];
+        f.omega += n * beta_d[s.index];
+        f.n.push_back(n);
+        f.o.push_back(Vec3<T>::Zero());
+        break;
+      }
+      case RootChain::Step::Kind::body:
+        out.bodies.push_back(f);
+        break;
+    }
+  }
+  out.ffr = std::move(f);
+  return out;
+}
+
+}  // namespace rotorbeam
