@@ -60,7 +60,7 @@ std::vector<double> BModesFrequencies(const std::string& out_file) {
 std::vector<double> UndampedFrequencies(const Model& m, double omega) {
   const EquilibriumResult eq = SolveEquilibrium(m, omega);
   EXPECT_TRUE(eq.converged);
-  const Linearization lin = Linearize(m, eq.q, SteadyFrameMotion(m, omega));
+  const Linearization lin = Linearize(m, eq.q, SteadyDrive(m, omega));
   const Eigen::MatrixXd K = Eigen::MatrixXd(lin.K);
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(
       0.5 * (K + K.transpose()), Eigen::MatrixXd(lin.M));
