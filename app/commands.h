@@ -28,6 +28,15 @@ struct CampbellOptions {
   bool overlay_shape_functions = false;  ///< also sweep with the other S, overlaid
 };
 
+/// `simulate` options (SPEC.md: --t-end, --dt, --from).
+struct SimulateOptions {
+  double t_end = 1.0;          ///< [s]
+  double dt = 1e-3;            ///< output interval [s]
+  std::string from = "equilibrium";  ///< equilibrium | undeformed
+  double rho_inf = 0.9;        ///< generalized-alpha spectral radius
+  int substeps = 1;            ///< integration steps per output interval
+};
+
 /// Reads a case and applies the command-line overrides.
 Case LoadCase(const std::string& path, const AnalysisOptions& opt);
 
@@ -39,6 +48,7 @@ int RunCampbell(const std::string& path, const AnalysisOptions& opt,
 /// The same for a case in memory (the command-line overrides already applied).
 int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt);
 int RunDemo(const AnalysisOptions& opt);
+int RunSimulate(const std::string& path, const AnalysisOptions& opt, const SimulateOptions& sopt);
 
 /// START:STOP:COUNT -> COUNT speeds; throws InputError naming --omega-range.
 std::vector<double> ParseOmegaRange(const std::string& text);

@@ -73,6 +73,23 @@ int main(int argc, char** argv) {
                      "also sweep with the other --shape-functions choice and overlay it");
 
   std::string bmi_path, bmodes_output;
+  rotorbeam::SimulateOptions sopt;
+  CLI::App* simulate = app.add_subcommand(
+      "simulate", "time integration (generalized-alpha) to --t-end; time series out");
+  simulate->add_option("CASE", path, "case file (YAML)")->required();
+  AddAnalysisOptions(simulate, &opt);
+  simulate->add_option("--t-end", sopt.t_end, "end time [s]")->check(CLI::Range(1e-9, 1e9));
+  simulate->add_option("--dt", sopt.dt, "output interval [s] (the integrator may step finer)")
+      ->check(CLI::Range(1e-9, 1e6));
+  simulate->add_option("--from", sopt.from, "initial state: equilibrium (at the initial speed) | undeformed")
+      ->check(CLI::IsMember({"equilibrium", "undeformed"}));
+  simulate->add_option("--rho-inf", sopt.rho_inf,
+                       "generalized-alpha spectral radius at high frequency: 1 = no numerical "
+                       "damping, 0 = the most")
+      ->check(CLI::Range(0.0, 1.0));
+  simulate->add_option("--substeps", sopt.substeps, "integration steps per output interval")
+      ->check(CLI::Range(1, 100000));
+
   CLI::App* import_bmodes = app.add_subcommand(
       "import-bmodes", "write the rotorbeam case of a BModes v3 blade (docs/bmodes.md)");
   import_bmodes->add_option("MAIN.bmi", bmi_path, "BModes main input file")->required();
@@ -93,6 +110,13 @@ int main(int argc, char** argv) {
     if (*equilibrium) return rotorbeam::RunEquilibrium(path, opt);
     if (*modes) return rotorbeam::RunModes(path, opt);
     if (*campbell) return rotorbeam::RunCampbell(path, opt, copt);
+    if (*simulate) {
+      if (sopt.t_end / sopt.dt > 1e8) {
+        throw rotorbeam::InputError("command line", "--t-end / --dt",
+                                    "at most 1e8 output intervals");
+      }
+      return rotorbeam::RunSimulate(path, opt, sopt);
+    }
   } catch (const rotorbeam::InputError& e) {
     std::cerr << "rotorbeam: error: " << e.what() << "\n";
     return 2;

@@ -1,4 +1,5 @@
-add_library(rotorbeam_analysis blade_system.cc campbell.cc equilibrium.cc equilibrium_summary.cc
+add_library(rotorbeam_analysis blade_system.cc blade_energy.cc campbell.cc equilibrium.cc
+  equilibrium_summary.cc simulation.cc
   mode_tracking.cc modes.cc)
 target_include_directories(rotorbeam_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotorbeam_analysis PUBLIC rotorbeam_mbs PRIVATE fmt::fmt Spectra::Spectra)

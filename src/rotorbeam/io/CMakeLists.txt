@@ -3,6 +3,7 @@ add_library(rotorbeam_io
   result_json.cc
   atomic_file.cc
   result_tables.cc
+  time_series.cc
   bmodes_import.cc
 )
 target_include_directories(rotorbeam_io PUBLIC ${PROJECT_SOURCE_DIR}/src)

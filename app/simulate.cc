@@ -1,0 +1,94 @@
+// `rotorbeam simulate`: time integration of the rotor, the time series streamed to a CSV
+// file (renamed into place when complete) and collected for --json.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+#include "commands.h"
+#include "rotorbeam/analysis/simulation.h"
+#include "rotorbeam/io/atomic_file.h"
+#include "rotorbeam/io/time_series.h"
+#include "rotorbeam/mbs/model.h"
+
+namespace rotorbeam {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnInterrupt(int) { g_interrupted = true; }
+
+}  // namespace
+
+int RunSimulate(const std::string& path, const AnalysisOptions& opt, const SimulateOptions& sopt) {
+  const Case c = LoadCase(path, opt);
+  const Model m = BuildModel(c);
+  SimulationOptions so;
+  so.t_end = sopt.t_end;
+  so.dt = sopt.dt;
+  so.substeps = sopt.substeps;
+  so.rho_inf = sopt.rho_inf;
+  so.from_equilibrium = sopt.from == "equilibrium";
+  so.equilibrium.max_iterations = opt.max_iterations;
+
+  std::unique_ptr<AtomicFileStream> csv;
+  if (!opt.out.empty()) {
+    std::filesystem::create_directories(opt.out);
+    csv = std::make_unique<AtomicFileStream>(opt.out + "/time_series.csv");
+    csv->Write(TimeSeriesHeader(m));
+  }
+  SimulationJson json(m);
+  const bool want_json = !opt.json.empty();
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start;
+  const bool progress = !opt.quiet && ::isatty(2);
+  double first_jacobi = 0, last_jacobi = 0;
+  const auto sink = [&](const SimulationSample& s) {
+    if (csv) csv->Write(TimeSeriesRow(s));
+    if (want_json) json.Add(s);
+    last_jacobi = s.blades.front().energy.jacobi();
+    if (s.t == 0.0) first_jacobi = last_jacobi;
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && now - start > std::chrono::seconds(1) &&
+        now - last > std::chrono::milliseconds(500)) {
+      last = now;
+      std::cerr << fmt::format("\rsimulate: t = {:.4g} of {:.4g} s ({:.0f}%)", s.t, so.t_end,
+                               100 * s.t / so.t_end)
+                << std::flush;
+    }
+  };
+  g_interrupted = false;
+  const auto previous = std::signal(SIGINT, OnInterrupt);
+  const SimulationResult r = Simulate(m, so, sink, [] { return !g_interrupted.load(); });
+  std::signal(SIGINT, previous);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (progress && wall > 1.0) std::cerr << "\n";
+
+  // What was completed is kept; an unfinished run is marked so in the JSON and said on stderr.
+  if (csv && (r.ok || r.interrupted || r.t_reached > 0)) csv->Commit();
+  if (want_json) {
+    const std::string text = json.Finish(r).dump(1) + "\n";
+    WriteFileAtomically(opt.json, text);
+  }
+  if (!opt.quiet) {
+    (opt.json == "-" ? std::cerr : std::cout) << fmt::format(
+        "simulate {}: t = 0 .. {:.6g} s, {} steps, {} Newton iterations, {} factorizations, "
+        "{:.3g} s wall ({:.3g} x real time)\n  Jacobi integral T2 + V - T0 of blade 1: {:.10g} J "
+        "at t = 0, {:.10g} J at the end\n",
+        c.name, r.t_reached, r.steps, r.iterations, r.factorizations, wall,
+        wall > 0 ? r.t_reached / wall : 0.0, first_jacobi, last_jacobi);
+  }
+  if (!r.ok) {
+    std::cerr << "rotorbeam: " << r.message << (r.t_reached > 0 ? " (the output up to there is kept, marked incomplete)" : "") << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace rotorbeam
