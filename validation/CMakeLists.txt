@@ -6,7 +6,7 @@ rotorbeam_warnings(rotorbeam_reference)
 
 rotorbeam_test(validation_test
   SOURCES propeller_moment_test.cc cantilever_test.cc campbell_test.cc bent_axis_test.cc
-          articulated_blade_test.cc simulation_test.cc
+          articulated_blade_test.cc simulation_test.cc structural_damping_test.cc
   LIBS rotorbeam_reference rotorbeam_analysis rotorbeam_io)
 target_include_directories(validation_test PRIVATE ${PROJECT_SOURCE_DIR}/validation)
 

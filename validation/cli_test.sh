@@ -103,6 +103,34 @@ fi
 expect_exit 2 "bad omega range" "$exe" campbell "$src/cases/propeller_moment.yaml" --omega-range 5:1:3
 expect_exit 2 "omega range count" "$exe" campbell "$src/cases/propeller_moment.yaml" --omega-range 0:1:x
 
+# 7. Hinges: the equilibrium reports the hinge angles; modes of N blades carry their blade.
+if expect_exit 0 "modes articulated" "$exe" modes "$src/cases/articulated_rotor.yaml" --modes 2 \
+    --json "$work/art.json" --quiet; then
+  python3 - "$work/art.json" <<'PY' || fail "modes articulated: JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert set(j["equilibrium"]["hinges"]) == {"flap_deg", "lag_deg", "pitch_deg"}, j["equilibrium"]["hinges"]
+assert len(j["modes"]) == 8 and {m["blade"] for m in j["modes"]} == {1, 2, 3, 4}
+PY
+fi
+# 8. simulate: JSON with the SPEC.md keys, a CSV time series with a header, no temporary file.
+if expect_exit 0 "simulate" "$exe" simulate "$src/cases/spin_up.yaml" --from undeformed \
+    --t-end 0.5 --dt 0.05 --out "$work/sim" --json "$work/sim.json" --quiet; then
+  python3 - "$work/sim.json" <<'PY' || fail "simulate: JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+for k in ("t", "tip_displacement", "tip_elastic_twist_deg", "energy"):
+    assert k in j, k
+assert len(j["t"]) == 11 and len(j["tip_displacement"]) == 11 and j["completed"]
+PY
+  head -1 "$work/sim/time_series.csv" | grep -q '^t_s,psi_deg,omega_rad_s,tip_ux_m' || fail "time_series.csv header"
+  [ "$(wc -l <"$work/sim/time_series.csv")" -eq 12 ] || fail "time_series.csv: expected 11 rows"
+  ls "$work/sim" | grep -q '\.tmp\.' && fail "simulate: left a temporary file"
+fi
+expect_exit 2 "simulate bad --dt" "$exe" simulate "$src/cases/spin_up.yaml" --dt -1
+expect_exit 2 "simulate bad --from" "$exe" simulate "$src/cases/spin_up.yaml" --from nowhere
+expect_exit 2 "simulate bad --rho-inf" "$exe" simulate "$src/cases/spin_up.yaml" --rho-inf 2
+
 expect_exit 0 "check" "$exe" check "$src/cases/propeller_moment.yaml"
 expect_exit 0 "demo" "$exe" demo --quiet
 
