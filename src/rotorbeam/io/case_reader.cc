@@ -10,7 +10,6 @@
 #include "rotorbeam/io/case_reader.h"
 
 #include <fmt/format.h>
-#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -28,6 +27,7 @@
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -36,21 +36,27 @@
 namespace rotorbeam {
 namespace {
 
-// Size limits against resource exhaustion; far above any real case.
-constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;  // 16 MiB
-// yaml-cpp needs about 500 bytes per node: this bounds the tree to about 1 GB. 100000
-// stations of 8 keys each take 1.7 million nodes.
-constexpr std::size_t kMaxYamlNodes = 2'000'000;
-constexpr std::size_t kMaxNameLength = 4096;
+// Size limits against resource exhaustion, far above any real case; with them, reading a case
+// and building its model peaks at about 250 MB (fuzz/README.md has the measurements).
+// yaml-cpp 0.7's scanner holds about 240 bytes per byte of a nested flow collection (`[[[...`)
+// before its parser, and so the probe below, sees any of it: only the file size bounds that.
+constexpr std::size_t kMaxFileBytes = std::size_t{1} << 20;  // 1 MiB
+// A loaded node takes about 470 bytes: this bounds the tree to about 120 MB. 2000 stations
+// with every key take 90000 nodes.
+constexpr std::size_t kMaxYamlNodes = 250'000;
+constexpr std::size_t kMaxNestingDepth = 32;    // a case nests 8 deep at most
+constexpr std::size_t kMaxScalarLength = 4096;  // every key and value, the name too
 constexpr std::size_t kMaxRootSteps = 1000;
-constexpr std::size_t kMaxAxisPoints = 10000;
-constexpr std::size_t kMaxSections = 100000;
+// Axis vertices and section jumps add mesh nodes: at most 2000 + 998 + 999 elements, about
+// 25 kB each.
+constexpr std::size_t kMaxAxisPoints = 1000;
+constexpr std::size_t kMaxSections = 2000;
 constexpr std::size_t kMaxPointMasses = 10000;
 constexpr std::size_t kMaxLoads = 10000;
 constexpr std::size_t kMaxDampingRatios = 1000;
-constexpr std::size_t kMaxMeshNodes = 10001;
-constexpr std::size_t kMaxProfilePoints = 100000;
-constexpr int kMaxElements = 10000;
+constexpr std::size_t kMaxMeshNodes = 2001;
+constexpr std::size_t kMaxProfilePoints = 10000;
+constexpr int kMaxElements = 2000;
 constexpr int kMaxBlades = 64;
 
 // Tolerances, all relative.
@@ -172,46 +178,132 @@ std::string Member(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : fmt::format("{}.{}", path, key);
 }
 
-/// Thrown by DocumentProbe when a document has more than kMaxYamlNodes nodes.
-struct TooManyNodes {
+/// Thrown by DocumentProbe where a document exceeds a size limit: the position, the key path
+/// (as the reader would name it) and what was exceeded.
+struct LimitExceeded {
   YAML::Mark mark;
+  std::string path;
+  std::string what;
 };
 
-/// Parser events of one document, reduced to where its root node starts, whether it is null,
-/// and a count of nodes that stops the parse at kMaxYamlNodes; builds no nodes.
+/// Parser events of one document, reduced to where its root node starts and whether it is
+/// null; builds no nodes. Stops the parse (throws LimitExceeded) at the first node past
+/// kMaxYamlNodes, kMaxNestingDepth or kMaxScalarLength. Each alias counts as a copy of the
+/// node its anchor names, so that aliases of aliases ("billion laughs") cannot multiply the
+/// work of whatever walks the loaded tree; an alias inside its own anchor's node (a cycle,
+/// which yaml-cpp 0.7 accepts) is refused.
 class DocumentProbe : public YAML::EventHandler {
  public:
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, true); }
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, false); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                const std::string&) override {
-    Node(mark, false);
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    Begin(mark, true, 1);
+    End(anchor, 1, "");
   }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const auto size = anchor_sizes_.find(anchor);
+    if (size == anchor_sizes_.end()) {
+      Exceed(mark, "an alias inside the node its anchor names makes a cycle (the node would "
+                   "contain itself)");
+    }
+    Begin(mark, false, size->second);
+    End(YAML::NullAnchor, size->second, "");
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    if (value.size() > kMaxScalarLength) {
+      Exceed(mark, fmt::format("expected a YAML scalar of at most {} characters, got {} (a "
+                               "limit against resource exhaustion)",
+                               kMaxScalarLength, value.size()));
+    }
+    Begin(mark, false, 1);
+    End(anchor, 1, value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
-    Node(mark, false);
+    Open(mark, false, anchor);
   }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
-    Node(mark, false);
+    Open(mark, true, anchor);
   }
-  void OnMapEnd() override {}
+  void OnMapEnd() override { Close(); }
 
   bool is_null() const { return root_is_null_; }
   const YAML::Mark& mark() const { return root_mark_; }
 
  private:
-  void Node(const YAML::Mark& mark, bool is_null) {
-    if (++nodes_ > kMaxYamlNodes) throw TooManyNodes{mark};
-    if (nodes_ > 1) return;
-    root_is_null_ = is_null;
-    root_mark_ = mark;
+  /// An open collection; `items` counts its finished children (a map's keys and values).
+  struct Frame {
+    bool is_map;
+    YAML::anchor_t anchor;
+    std::size_t nodes_before;
+    std::size_t items = 0;
+    std::string key;  // of a map at a value: the key's text
+  };
+
+  [[noreturn]] void Exceed(const YAML::Mark& mark, std::string what) const {
+    throw LimitExceeded{mark, Path(), std::move(what)};
+  }
+
+  /// The key path of the node being started: a map at a key is named by its own path.
+  std::string Path() const {
+    std::string path;
+    for (const Frame& frame : frames_) {
+      if (!frame.is_map) {
+        path = Index(path, frame.items);
+      } else if (frame.items % 2 == 1) {
+        path = Member(path, Excerpt(frame.key));
+      }
+    }
+    return path;
+  }
+
+  /// Counts a node that stands for `size` nodes.
+  void Begin(const YAML::Mark& mark, bool is_null, std::size_t size) {
+    if (nodes_ == 0) {
+      root_is_null_ = is_null;
+      root_mark_ = mark;
+    }
+    nodes_ += size;
+    if (nodes_ > kMaxYamlNodes) {
+      Exceed(mark, fmt::format("the case has more than {} YAML nodes, an alias counting as a "
+                               "copy of its anchor's node (a limit against resource "
+                               "exhaustion)",
+                               kMaxYamlNodes));
+    }
+  }
+
+  /// Finishes a node of `size` nodes: records it for aliases and moves its parent on.
+  void End(YAML::anchor_t anchor, std::size_t size, const std::string& scalar) {
+    if (anchor != YAML::NullAnchor) anchor_sizes_[anchor] = size;
+    if (frames_.empty()) return;
+    Frame& parent = frames_.back();
+    if (parent.is_map && parent.items % 2 == 0) parent.key = scalar;
+    ++parent.items;
+  }
+
+  void Open(const YAML::Mark& mark, bool is_map, YAML::anchor_t anchor) {
+    if (frames_.size() == kMaxNestingDepth) {
+      Exceed(mark, fmt::format("YAML nesting deeper than {} levels (a limit against resource "
+                               "exhaustion)",
+                               kMaxNestingDepth));
+    }
+    const std::size_t nodes_before = nodes_;
+    Begin(mark, false, 1);
+    frames_.push_back({is_map, anchor, nodes_before, 0, {}});
+  }
+
+  void Close() {
+    const Frame frame = frames_.back();
+    frames_.pop_back();
+    End(frame.anchor, nodes_ - frame.nodes_before, "");
   }
 
   std::size_t nodes_ = 0;
+  std::vector<Frame> frames_;
+  std::unordered_map<YAML::anchor_t, std::size_t> anchor_sizes_;
   bool root_is_null_ = true;
   YAML::Mark root_mark_ = YAML::Mark::null_mark();
 };
@@ -389,12 +481,7 @@ std::string Reader::ReadText(const YAML::Node& node, const std::string& path) co
   if (!node.IsScalar()) {
     Fail(node, path, fmt::format("expected text, got {}", Describe(node)));
   }
-  if (node.Scalar().size() > kMaxNameLength) {
-    Fail(node, path,
-         fmt::format("expected at most {} characters, got {}", kMaxNameLength,
-                     node.Scalar().size()));
-  }
-  return node.Scalar();
+  return node.Scalar();  // at most kMaxScalarLength characters (DocumentProbe)
 }
 
 template <typename E>
@@ -454,12 +541,13 @@ Case Reader::ReadCase(const std::string& yaml) const {
   const YAML::Mark nowhere = YAML::Mark::null_mark();
   if (yaml.size() > kMaxFileBytes) {
     Fail(nowhere, "",
-         fmt::format("the case is {} bytes, more than the limit of 16 MiB", yaml.size()));
+         fmt::format("the case is {} bytes, more than the limit of {} MiB", yaml.size(),
+                     kMaxFileBytes >> 20));
   }
   // yaml-cpp 0.7's LoadAll loops forever, allocating, on a stray ',' at document level
   // (yaml-cpp issue #1040, fixed upstream by PR #1319). So the documents are counted with at
-  // most two parser calls, which also bound the number of nodes, and only then is the first
-  // one loaded.
+  // most two parser calls, which also check the size limits, and only then is the first one
+  // loaded.
   YAML::Node document;
   try {
     std::istringstream stream(yaml);
@@ -477,14 +565,8 @@ Case Reader::ReadCase(const std::string& yaml) const {
       Fail(nowhere, "", "the case is empty: expected a map with the keys rotor and blade");
     }
     document = YAML::Load(yaml);
-  } catch (const TooManyNodes& e) {
-    Fail(e.mark, "",
-         fmt::format("the case has more than {} YAML nodes (a limit against resource "
-                     "exhaustion)",
-                     kMaxYamlNodes));
-  } catch (const YAML::DeepRecursion& e) {
-    // yaml-cpp reports a meaningless message and position for this one.
-    Fail(nowhere, "", fmt::format("YAML nesting deeper than {} levels", e.depth()));
+  } catch (const LimitExceeded& e) {
+    Fail(e.mark, e.path, e.what);
   } catch (const YAML::Exception& e) {
     Fail(e.mark, "", fmt::format("YAML syntax error: {}", e.msg));
   }
@@ -719,11 +801,13 @@ double Reader::ReadAxis(const YAML::Node& node, const std::string& path,
     axis->push_back(point);
   }
 
+  // norm() as in the model builder, so that both get the same length, and an axis whose
+  // squared lengths overflow there (an arc length of inf, then NaN) is refused here.
   std::vector<Eigen::Vector3d> segments;
   double length = 0.0;
   for (std::size_t i = 1; i < axis->size(); ++i) {
     segments.push_back((*axis)[i].position - (*axis)[i - 1].position);
-    length += segments.back().stableNorm();
+    length += segments.back().norm();
   }
   if (!std::isfinite(length)) {
     Fail(node, path, "expected an axis of finite length, its length overflows");
@@ -732,7 +816,7 @@ double Reader::ReadAxis(const YAML::Node& node, const std::string& path,
     Fail(node, path, "expected an axis of non-zero length, all its points coincide");
   }
   for (std::size_t k = 0; k < segments.size(); ++k) {
-    const double segment_length = segments[k].stableNorm();
+    const double segment_length = segments[k].norm();
     if (segment_length <= kArcLengthTol * length) {
       Fail(node[k + 1], Index(path, k + 1),
            fmt::format("expected a point apart from the previous one, got a segment of length "
@@ -1098,7 +1182,8 @@ Case ReadCaseFile(const std::string& path) {
   while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
     text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxFileBytes) {
-      throw InputError(path, "", "the case file is larger than the limit of 16 MiB");
+      throw InputError(path, "", fmt::format("the case file is larger than the limit of {} MiB",
+                                             kMaxFileBytes >> 20));
     }
   }
   if (in.bad()) throw InputError(path, "", "cannot read the case file: read error");
