@@ -1,7 +1,15 @@
 #!/usr/bin/env bash
 # The two commands of the README:
 #   ./dev.sh demo   install what is missing, build, run `rotorbeam demo`
-#   ./dev.sh test   install what is missing, build, run every test (CTest)
+#   ./dev.sh test   install what is missing, then what CI runs (.ci/run), in turn:
+#                   1. the Release build in build/ and every test (CTest);
+#                   2. every test again, built with clang, AddressSanitizer and
+#                      UndefinedBehaviorSanitizer in build-asan/;
+#                   3. the case reader's libFuzzer target, built with clang in build-fuzz/,
+#                      for FUZZ_SECONDS (default 60) seconds (fuzz/README.md).
+# and for development:
+#   ./dev.sh build            install what is missing, build build/
+#   ./dev.sh fuzz [SECONDS]   step 3 alone, for SECONDS (default 60), corpus kept in build-fuzz/
 set -euo pipefail
 cd "$(dirname "$0")"
 BUILD=${BUILD:-build}
@@ -9,7 +17,8 @@ JOBS=${JOBS:-$(nproc)}
 
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
           libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libspectra-dev
-          python3 python3-matplotlib python3-numpy python3-dev pybind11-dev python3-pytest)
+          python3 python3-matplotlib python3-numpy python3-dev pybind11-dev python3-pytest
+          clang libclang-rt-14-dev)
 
 install_missing() {
   local missing=()
@@ -29,9 +38,53 @@ build() {
   cmake --build "$BUILD" -j "$JOBS"
 }
 
+# Sanitizer runs stop at the first report, leaks included, with a stack trace.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+
+# clang, which compiles the automatic differentiation under the sanitizers about 2.5 times
+# faster than GCC (GCC has the Release build); -O1 -g: -O0 makes the nested automatic
+# differentiation too slow, higher levels can hide errors and blur the stacks. Debug keeps
+# Eigen's and our assertions.
+test_sanitized() {
+  CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" \
+        -DROTORBEAM_SANITIZE=ON
+  cmake --build build-asan -j "$JOBS"
+  ctest --test-dir build-asan --output-on-failure -j "$JOBS"
+}
+
+# Seeds: fuzz/seed, fuzz/regression, the example cases and the bad-input files; what the
+# fuzzer adds goes to build-fuzz/corpus, a finding to build-fuzz/artifacts.
+fuzz() {
+  local seconds=$1
+  CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" \
+        -DROTORBEAM_FUZZ=ON -DROTORBEAM_SANITIZE=ON
+  cmake --build build-fuzz -j "$JOBS" --target case_reader_fuzz
+  mkdir -p build-fuzz/corpus build-fuzz/artifacts
+  echo "fuzzing the case reader for $seconds s (log: build-fuzz/fuzz.log)"
+  if ! build-fuzz/fuzz/case_reader_fuzz -max_total_time="$seconds" -timeout=10 \
+         -rss_limit_mb=1024 -max_len=8192 -dict=fuzz/case.dict -print_final_stats=1 \
+         -artifact_prefix=build-fuzz/artifacts/ \
+         build-fuzz/corpus fuzz/seed fuzz/regression cases validation/bad_input \
+         >build-fuzz/fuzz.log 2>&1; then
+    tail -n 60 build-fuzz/fuzz.log
+    echo "FAIL: the fuzzer found an input that crashes, leaks, hangs or runs out of memory:" \
+         build-fuzz/artifacts/* >&2
+    return 1
+  fi
+  grep -E '^Done|stat::number_of_executed_units|stat::peak_rss_mb' build-fuzz/fuzz.log
+}
+
 case "${1:-}" in
   demo) install_missing; build; "$BUILD/rotorbeam" demo --out "$BUILD/demo" ;;
-  test) install_missing; build; ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" ;;
+  test)
+    install_missing
+    build
+    ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS"
+    test_sanitized
+    fuzz "${FUZZ_SECONDS:-60}"
+    ;;
   build) install_missing; build ;;
-  *) echo "usage: ./dev.sh demo|test|build" >&2; exit 2 ;;
+  fuzz) install_missing; fuzz "${2:-60}" ;;
+  *) echo "usage: ./dev.sh demo|test|build|fuzz [SECONDS]" >&2; exit 2 ;;
 esac
