@@ -173,10 +173,12 @@ Kinematics EvaluateKinematics(const BeamElement& el, const Vector16d& q, bool wi
   Kinematics k;
   k.J.setZero();
   const Vec9<double> z = P * q;
-  Eigen::Matrix<double, kNodes9, kNodes9> Jz;
+  // The frame Rc and the relative rotations depend on the six rotation components alone:
+  // automatic differentiation in those (nested for the Hessian); the relative position p
+  // enters linearly.
+  Eigen::Matrix<double, kNodes9, kNodes9> Jz = Eigen::Matrix<double, kNodes9, kNodes9>::Zero();
+  Eigen::Matrix3d Rv;
   if (with_hessian) {
-    // Nested automatic differentiation in the six rotation components only; the relative
-    // position enters linearly.
     using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
     using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, 6, 1>>;
     Eigen::Matrix<Outer, 6, 1> th;
@@ -188,7 +190,6 @@ Kinematics EvaluateKinematics(const BeamElement& el, const Vector16d& q, bool wi
     Mat3<Outer> Rc;
     Vec3<Outer> th_A, th_B;
     CorotatedFrame<Outer>(el, th, &Rc, &th_A, &th_B);
-    Eigen::Matrix3d Rv;
     for (int c = 0; c < 3; ++c) {
       for (int j = 0; j < 3; ++j) {
         const Outer& x = Rc(j, c);
@@ -198,30 +199,41 @@ Kinematics EvaluateKinematics(const BeamElement& el, const Vector16d& q, bool wi
       }
     }
     const Vec3<Outer>* rel[2] = {&th_A, &th_B};
-    Jz.setZero();
     for (int r = 0; r < 6; ++r) {
       const Outer& x = (*rel[r / 3])(r % 3);
       k.s(3 + r) = x.value().value();
       Jz.block<1, 6>(3 + r, 3) = x.value().derivatives().transpose();
       for (int i = 0; i < 6; ++i) k.H_th[r].row(i) = x.derivatives()(i).derivatives().transpose();
     }
-    const Eigen::Vector3d dt = z.head<3>();
-    k.p = el.X_B - el.X_A + dt;
-    k.s.head<3>() = Rv.transpose() * k.p;
-    k.s(0) = -0.5 * el.L * (Rv.col(0) - el.E.col(0)).squaredNorm() + Rv.col(0).dot(dt);
-    for (int c = 0; c < 3; ++c) {
-      Jz.block<1, 3>(c, 0) = Rv.col(c).transpose();
-      for (int j = 0; j < 3; ++j) Jz.block<1, 6>(c, 3) += k.p(j) * k.dRc.row(3 * c + j);
-    }
   } else {
-    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNodes9, 1>>;
-    Vec9<AD> za;
-    for (int i = 0; i < kNodes9; ++i) za(i) = AD(z(i), kNodes9, i);
-    const Vec9<AD> d = CorotatedNodes<AD>(el, za);
-    for (int r = 0; r < kNodes9; ++r) {
-      k.s(r) = d(r).value();
-      Jz.row(r) = d(r).derivatives().transpose();
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+    Eigen::Matrix<AD, 6, 1> th;
+    for (int i = 0; i < 6; ++i) th(i) = AD(z(3 + i), 6, i);
+    Mat3<AD> Rc;
+    Vec3<AD> th_A, th_B;
+    CorotatedFrame<AD>(el, th, &Rc, &th_A, &th_B);
+    for (int c = 0; c < 3; ++c) {
+      for (int j = 0; j < 3; ++j) {
+        Rv(j, c) = Rc(j, c).value();
+        k.dRc.row(3 * c + j) = Rc(j, c).derivatives().transpose();
+      }
     }
+    const Vec3<AD>* rel[2] = {&th_A, &th_B};
+    for (int r = 0; r < 6; ++r) {
+      const AD& x = (*rel[r / 3])(r % 3);
+      k.s(3 + r) = x.value();
+      Jz.block<1, 6>(3 + r, 3) = x.derivatives().transpose();
+    }
+  }
+  // d = Rc^T p - (L, 0, 0), its first component written without the cancellation of
+  // Rc.col(0).p - L: -L |Rc.col(0) - E.col(0)|^2 / 2 + Rc.col(0).dt.
+  const Eigen::Vector3d dt = z.head<3>();
+  k.p = el.X_B - el.X_A + dt;
+  k.s.head<3>() = Rv.transpose() * k.p;
+  k.s(0) = -0.5 * el.L * (Rv.col(0) - el.E.col(0)).squaredNorm() + Rv.col(0).dot(dt);
+  for (int c = 0; c < 3; ++c) {
+    Jz.block<1, 3>(c, 0) = Rv.col(c).transpose();
+    for (int j = 0; j < 3; ++j) Jz.block<1, 6>(c, 3) += k.p(j) * k.dRc.row(3 * c + j);
   }
   k.J.topRows<kNodes9>() = Jz * P;
   for (int i = 0; i < 4; ++i) {
