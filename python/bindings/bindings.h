@@ -1,0 +1,42 @@
+#pragma once
+// The pybind11 module rotorbeam._core: thin bindings of the library (DESIGN.md "python/"),
+// one registration function per part. No analysis logic here: every result comes from the
+// library's functions, every JSON from io/result_json.h and io/time_series.h.
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <pybind11/pybind11.h>
+#include <string>
+
+#include "rotorbeam/mbs/case.h"
+#include "rotorbeam/mbs/model.h"
+
+namespace rotorbeam::python {
+
+namespace py = pybind11;
+
+/// A failed computation (no converged equilibrium, failed eigen-analysis or time step):
+/// raised in Python as rotorbeam.SolverError (a RuntimeError) with `message`; `result`, when
+/// set, is what was computed up to the failure (a partial simulation).
+struct SolverFailure {
+  std::string message;
+  py::object result = py::none();
+};
+
+/// A built model shared by the results that need it (mode-shape tables, DOF maps).
+using ModelPtr = std::shared_ptr<const Model>;
+
+/// The case with the command-line overrides of `--omega` and `--shape-functions` applied, as
+/// the CLI's LoadCase does (app/commands.cc). Bad values raise ValueError.
+Case WithOverrides(const Case& c, std::optional<double> omega,
+                   const std::optional<std::string>& shape_functions);
+
+/// nlohmann::json -> Python objects, exactly as json.loads reads the CLI's --json output.
+py::object ToPython(const nlohmann::json& j);
+
+void RegisterErrors(py::module_& m);
+void RegisterCase(py::module_& m);
+void RegisterAnalyses(py::module_& m);
+
+}  // namespace rotorbeam::python

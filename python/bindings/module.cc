@@ -1,0 +1,12 @@
+// rotorbeam._core: the compiled part of the Python package `rotorbeam` (see its
+// __init__.py, which re-exports everything users call).
+
+#include "bindings.h"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() =
+      "rotorbeam._core: bindings of the rotorbeam C++ library (use the package `rotorbeam`).";
+  rotorbeam::python::RegisterErrors(m);
+  rotorbeam::python::RegisterCase(m);
+  rotorbeam::python::RegisterAnalyses(m);
+}
