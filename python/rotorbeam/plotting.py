@@ -5,6 +5,11 @@ Used by the command line (``rotorbeam campbell``, ``rotorbeam demo``) through
 
     from rotorbeam import plotting
     plotting.campbell([("campbell.json", "complemented")], "campbell", per_rev=False)
+    plotting.campbell([(rotorbeam.campbell(case), "S complemented")], "campbell")
+    plotting.modeshapes(rotorbeam.modes(case), "mode_shapes")
+    plotting.plot_time_series(rotorbeam.simulate(case, 1.0, 1e-3), "time_series")
+
+Each input may be a result file, its JSON as a dict (``to_dict()``) or the result object.
 """
 
 import argparse
@@ -22,15 +27,21 @@ TYPE_COLORS = {
 STYLES = ["-", "--", ":", "-."]
 
 
-def _load(path):
-    with open(path, encoding="utf-8") as f:
+def _load(source):
+    """A result as its JSON dict: from a file path, a dict, or an object with to_dict()."""
+    if isinstance(source, dict):
+        return source
+    if hasattr(source, "to_dict"):
+        return source.to_dict()
+    with open(source, encoding="utf-8") as f:
         return json.load(f)
 
 
 def campbell(inputs, out_stem, per_rev=False, title=None, max_rays=8):
     """Campbell diagram of one or more `campbell` JSON results.
 
-    inputs: list of (path, label) pairs; the first is drawn solid, others dashed.
+    inputs: list of (source, label) pairs, source a `campbell` JSON file, its dict or a
+    rotorbeam.Campbell; the first is drawn solid, others dashed.
     Writes out_stem.png and out_stem.svg; each branch line has the SVG id
     ``branch-<input index>-<label>``. Returns the number of branches drawn.
     """
@@ -105,10 +116,11 @@ def campbell(inputs, out_stem, per_rev=False, title=None, max_rays=8):
 
 
 def modeshapes(csv_path, out_stem, title=None):
-    """Mode shapes from `rotorbeam modes --out` (mode_shapes.csv): flap, lag and axial
-    translation and the torsion rotation along the span, one line per mode. Writes
-    out_stem.png and out_stem.svg; returns the number of modes drawn."""
+    """Mode shapes from `rotorbeam modes --out` (mode_shapes.csv, or a rotorbeam.Modes):
+    flap, lag and axial translation and the torsion rotation along the span, one line per
+    mode. Writes out_stem.png and out_stem.svg; returns the number of modes drawn."""
     import csv
+    import io
 
     import matplotlib
 
@@ -116,7 +128,11 @@ def modeshapes(csv_path, out_stem, title=None):
     import matplotlib.pyplot as plt
 
     modes = {}
-    with open(csv_path, encoding="utf-8") as f:
+    if hasattr(csv_path, "mode_shapes_csv"):
+        f = io.StringIO(csv_path.mode_shapes_csv())
+    else:
+        f = open(csv_path, encoding="utf-8")
+    with f:
         for row in csv.DictReader(f):
             modes.setdefault(int(row["mode"]), []).append(row)
     panels = [("u_flap", "flap translation"), ("u_lag", "lag translation"),
@@ -142,6 +158,69 @@ def modeshapes(csv_path, out_stem, title=None):
     return len(modes)
 
 
+ENERGY_KEYS = ["kinetic", "strain", "potential", "jacobi"]
+
+
+def plot_time_series(result_or_dict, out_stem=None, blade=1, title=None,
+                     energies=ENERGY_KEYS):
+    """Time series of a `simulate` result: the tip displacement (ux, uy, uz), the tip's
+    elastic twist, the hinge angles (if any) and the energies over time, one panel each.
+
+    result_or_dict: a rotorbeam.Simulation, its to_dict() (the JSON of
+    ``rotorbeam simulate --json``) or the path of that JSON file. blade: 1-based.
+    With out_stem, writes out_stem.png and out_stem.svg and returns the number of panels;
+    without, returns the matplotlib Figure (the caller shows or saves it).
+    """
+    import matplotlib
+
+    if out_stem is not None:
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = _load(result_or_dict)
+    blades = data.get("blades") or [data]
+    if not 1 <= blade <= len(blades):
+        raise ValueError(f"blade: expected 1 to {len(blades)}, got {blade}")
+    b = blades[blade - 1]
+    t = data["t"]
+    panels = ["tip", "twist"] + (["hinges"] if b.get("hinges_deg") else []) + ["energy"]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 2.4 * len(panels) + 1), sharex=True)
+    for ax, panel in zip(axes, panels):
+        if panel == "tip":
+            for k, name in enumerate(["ux", "uy", "uz"]):
+                (line,) = ax.plot(t, [u[k] for u in b["tip_displacement"]], label=name)
+                line.set_gid(f"tip-{name}")
+            ax.set_ylabel("tip displacement [m]", fontsize=8)
+        elif panel == "twist":
+            (line,) = ax.plot(t, b["tip_elastic_twist_deg"], color="tab:red")
+            line.set_gid("tip-elastic-twist")
+            ax.set_ylabel("tip elastic twist [deg]", fontsize=8)
+        elif panel == "hinges":
+            for name, values in b["hinges_deg"].items():
+                (line,) = ax.plot(t, values, label=name)
+                line.set_gid(f"hinge-{name}")
+            ax.set_ylabel("hinge angle [deg]", fontsize=8)
+        else:
+            for name in energies:
+                if name in b["energy"]:
+                    (line,) = ax.plot(t, b["energy"][name], label=name)
+                    line.set_gid(f"energy-{name}")
+            ax.set_ylabel("energy [J]", fontsize=8)
+        if panel != "twist":
+            ax.legend(fontsize=7, loc="best")
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("time t [s]")
+    if title:
+        axes[0].set_title(title)
+    fig.tight_layout()
+    if out_stem is None:
+        return fig
+    fig.savefig(out_stem + ".png", dpi=110)
+    fig.savefig(out_stem + ".svg")
+    plt.close(fig)
+    return len(panels)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python3 -m rotorbeam.plotting")
     sub = parser.add_subparsers(dest="what", required=True)
@@ -155,7 +234,15 @@ def main(argv=None):
     m.add_argument("--input", required=True, help="mode_shapes.csv")
     m.add_argument("--out", required=True, help="output file stem (.png and .svg)")
     m.add_argument("--title")
+    t = sub.add_parser("timeseries", help="time series from simulate JSON")
+    t.add_argument("--input", required=True, help="simulate JSON file")
+    t.add_argument("--out", required=True, help="output file stem (.png and .svg)")
+    t.add_argument("--blade", type=int, default=1, help="which blade (1-based)")
+    t.add_argument("--title")
     args = parser.parse_args(argv)
+    if args.what == "timeseries":
+        plot_time_series(args.input, args.out, blade=args.blade, title=args.title)
+        return 0
     if args.what == "modeshapes":
         modeshapes(args.input, args.out, title=args.title)
         return 0
