@@ -19,26 +19,13 @@
 namespace rotorbeam {
 namespace {
 
-constexpr double kR = 5.0, kE = 0.05, kOmega = 30.0, kMass = 10.0;
+constexpr double kOmega = 30.0, kE = testing::RigidArticulated::e;
 
-// A blade so stiff that it moves as a rigid body in its hinge modes (its first elastic mode
-// is ~3000 times higher: the hinge frequencies move by ~1e-7 relative).
 Case RigidArticulatedCase(double k_flap, double k_lag) {
-  testing::UniformBeam b;
-  b.length = kR * (1 - kE);
-  b.I00 = kMass;
-  b.EA = 1e12;
-  b.EI_flap = b.EI_lag = 1e10;
-  b.GJ = 1e8;
-  b.I20 = b.I02 = 1e-3;
-  b.elements = 8;
-  Case c = testing::UniformBeamCase(b, kOmega);
-  c.root = {testing::Offset(kE * kR), testing::Hinge(HingeAxis::flap, k_flap),
-            testing::Hinge(HingeAxis::lag, k_lag)};
-  return c;
+  return testing::RigidArticulatedCase(kOmega, k_flap, k_lag);
 }
 
-double HingeInertia() { return kMass * std::pow(kR * (1 - kE), 3) / 3; }
+double HingeInertia() { return testing::RigidArticulated::HingeInertia(); }
 
 // The rigid modes' per-rev frequencies by their largest energy fraction.
 void RigidFrequencies(const Case& c, double* nu_flap, double* nu_lag) {

@@ -135,6 +135,32 @@ void RotatingCantilever(std::vector<Row>* rows) {
   }
 }
 
+// Rigid flap and lag hinge modes of a uniform blade with hinge offset e (articulated_blade_test):
+// nu_flap^2 = 1 + 3e/(2(1-e)) + k/(I Omega^2), nu_lag^2 = 3e/(2(1-e)) + k/(I Omega^2).
+void Articulated(std::vector<Row>* rows) {
+  constexpr double omega = 30.0, e = testing::RigidArticulated::e;
+  const double offset = 1.5 * e / (1 - e), I = testing::RigidArticulated::HingeInertia();
+  for (double spring : {0.0, 0.3}) {
+    const Model m = BuildModel(
+        testing::RigidArticulatedCase(omega, spring * I * omega * omega, spring * I * omega * omega));
+    const EquilibriumResult eq = SolveEquilibrium(m, omega);
+    const ModesResult modes = SolveModes(m, eq.q, omega, 4);
+    double nu_flap = 0, nu_lag = 0;
+    for (const Mode& mode : modes.modes) {
+      if (mode.type != "rigid") continue;
+      double& nu = mode.energy.flap > mode.energy.lag ? nu_flap : nu_lag;
+      if (nu == 0) nu = mode.frequency_hz * kTwoPi / omega;
+    }
+    const std::string k = spring > 0 ? ", hinge springs k = 0.3 I Omega^2" : "";
+    rows->push_back({"articulated rigid blade e = 0.05, flap [/rev]" + k,
+                     "sqrt(1 + 3e/(2(1-e)) + k/(I Omega^2))", std::sqrt(1 + offset + spring),
+                     nu_flap, 1e-4, false});
+    rows->push_back({"articulated rigid blade e = 0.05, lag [/rev]" + k,
+                     "sqrt(3e/(2(1-e)) + k/(I Omega^2))", std::sqrt(offset + spring), nu_lag,
+                     1e-4, false});
+  }
+}
+
 std::string Table(const std::vector<Row>& rows) {
   std::string t = "| case | reference | reference value | rotorbeam | error | tolerance |\n";
   t += "|---|---|---:|---:|---:|---:|\n";
@@ -161,6 +187,7 @@ int main(int argc, char** argv) {
   PropellerMoment(src, &rows);
   Cantilever(&rows);
   RotatingCantilever(&rows);
+  Articulated(&rows);
   const std::string table = Table(rows);
   bool ok = true;
   for (const Row& r : rows) {

@@ -160,4 +160,28 @@ inline Case ArticulatedBladeCase(double omega = 40.0) {
   return c;
 }
 
+/// A uniform blade from a hinge at e R to the tip R (R = 5 m, e = 0.05, 10 kg/m) on a flap
+/// and a lag hinge with springs, so stiff that it moves as a rigid body in its hinge modes
+/// (its first elastic mode is ~3000 times higher: the hinge frequencies move by ~1e-7).
+struct RigidArticulated {
+  static constexpr double R = 5.0, e = 0.05, mass = 10.0;
+  /// The blade's inertia about the hinge, m (R - e R)^3 / 3 [kg m^2].
+  static double HingeInertia() { return mass * (R * (1 - e)) * (R * (1 - e)) * (R * (1 - e)) / 3; }
+};
+
+inline Case RigidArticulatedCase(double omega, double k_flap, double k_lag) {
+  UniformBeam b;
+  b.length = RigidArticulated::R * (1 - RigidArticulated::e);
+  b.I00 = RigidArticulated::mass;
+  b.EA = 1e12;
+  b.EI_flap = b.EI_lag = 1e10;
+  b.GJ = 1e8;
+  b.I20 = b.I02 = 1e-3;
+  b.elements = 8;
+  Case c = UniformBeamCase(b, omega);
+  c.root = {Offset(RigidArticulated::e * RigidArticulated::R), Hinge(HingeAxis::flap, k_flap),
+            Hinge(HingeAxis::lag, k_lag)};
+  return c;
+}
+
 }  // namespace rotorbeam::testing
