@@ -321,8 +321,6 @@ void RegisterAnalyses(py::module_& m) {
         return "<rotorbeam.Mode " + mo.type + " " + std::to_string(mo.frequency_hz) + " Hz>";
       });
 
-  py::class_<ModesResult>(m, "_ModesResult");  // held inside Modes only
-
   py::class_<ModesOut>(
       m, "Modes",
       "Equilibrium and the lowest modes about it (the CLI's `modes`), sorted by frequency.\n"

@@ -61,6 +61,10 @@ try:
         simulate,
     )
     from . import _core
+
+    for _name in ["Campbell", "CampbellBranch", "Case", "Equilibrium", "Linearization", "Mode",
+                  "Model", "Modes", "Simulation"]:
+        getattr(_core, _name).__module__ = __name__  # help() and repr say rotorbeam.X
 except ImportError as _error:  # the source tree without a build: plotting works alone
     _core = None
     _core_error = _error
