@@ -25,7 +25,16 @@ add_subdirectory(src/rotorbeam/mbs)
 add_subdirectory(src/rotorbeam/analysis)
 add_subdirectory(src/rotorbeam/io)
 add_subdirectory(app)
-add_subdirectory(python)
+# The Python package and the benchmarks are left out of the sanitizer and fuzzing builds (an
+# instrumented extension cannot load into the uninstrumented interpreter; benchmarks are not
+# run there).
+option(ROTORBEAM_PYTHON_PACKAGE "build the Python package (pybind11)" ON)
+option(ROTORBEAM_BENCHMARKS "build the Google Benchmark programs" ON)
+if(ROTORBEAM_PYTHON_PACKAGE)
+  add_subdirectory(python)
+endif()
 add_subdirectory(validation)
-add_subdirectory(bench)
+if(ROTORBEAM_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 add_subdirectory(fuzz)

@@ -48,7 +48,7 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 # Eigen's and our assertions.
 test_sanitized() {
   CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" \
-        -DROTORBEAM_SANITIZE=ON
+        -DROTORBEAM_SANITIZE=ON -DROTORBEAM_PYTHON_PACKAGE=OFF -DROTORBEAM_BENCHMARKS=OFF
   cmake --build build-asan -j "$JOBS"
   ctest --test-dir build-asan --output-on-failure -j "$JOBS"
 }
@@ -58,7 +58,8 @@ test_sanitized() {
 fuzz() {
   local seconds=$1
   CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" \
-        -DROTORBEAM_FUZZ=ON -DROTORBEAM_SANITIZE=ON
+        -DROTORBEAM_FUZZ=ON -DROTORBEAM_SANITIZE=ON -DROTORBEAM_PYTHON_PACKAGE=OFF \
+        -DROTORBEAM_BENCHMARKS=OFF
   cmake --build build-fuzz -j "$JOBS" --target case_reader_fuzz
   mkdir -p build-fuzz/corpus build-fuzz/artifacts
   echo "fuzzing the case reader for $seconds s (log: build-fuzz/fuzz.log)"

@@ -1,5 +1,6 @@
 #include "rotorbeam/mbs/root_chain.h"
 
+#include <fmt/format.h>
 #include <numbers>
 
 #include "rotorbeam/mbs/input_error.h"
@@ -39,7 +40,7 @@ RootChain MakeRootChain(const std::vector<RootStep>& root, const std::string& so
         const int k = static_cast<int>(step.hinge);
         ChainHinge h;
         h.name = kNames[k];
-        if (++count[k] > 1) h.name += "_" + std::to_string(count[k]);
+        if (++count[k] > 1) h.name = fmt::format("{}_{}", kNames[k], count[k]);
         h.key_path = path;
         h.axis = step.hinge == HingeAxis::flap  ? Eigen::Vector3d(0, -1, 0)
                  : step.hinge == HingeAxis::lag ? Eigen::Vector3d(0, 0, -1)

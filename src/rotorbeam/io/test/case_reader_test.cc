@@ -577,21 +577,21 @@ TEST(CaseReader, StrayCommaIsASyntaxErrorNotAHang) {
 TEST(CaseReader, ResourceLimitsAreErrorsNotCrashes) {
   const InputError deep = ErrorOf("rotor: " + std::string(100000, '[') + "\n");
   EXPECT_NE(Message(deep).find("nesting deeper"), std::string::npos);
-  const InputError big = ErrorOf(std::string(kMinimalCase) + "#" + std::string(16 << 20, 'x'));
-  EXPECT_NE(Message(big).find("16 MiB"), std::string::npos);
+  const InputError big = ErrorOf(std::string(kMinimalCase) + "#" + std::string(1 << 20, 'x'));
+  EXPECT_NE(Message(big).find("1 MiB"), std::string::npos);
   std::string many_values = "rotor: [0";
-  for (int i = 0; i < 2'000'000; ++i) many_values += ",0";
-  EXPECT_NE(Message(ErrorOf(many_values + "]\n")).find("more than 2000000 YAML nodes"),
+  for (int i = 0; i < 250'000; ++i) many_values += ",0";
+  EXPECT_NE(Message(ErrorOf(many_values + "]\n")).find("more than 250000 YAML nodes"),
             std::string::npos);
   const InputError name =
       ErrorOf("name: " + std::string(5000, 'n') + "\n" + std::string(kMinimalCase));
   EXPECT_EQ(name.key_path(), "name");
   std::string many_nodes = "0";
-  for (int i = 0; i < 10001; ++i) many_nodes += ", 1";  // 10002 values; the count comes first
+  for (int i = 0; i < 2001; ++i) many_nodes += ", 1";  // 2002 values; the count comes first
   const InputError nodes =
       ErrorOf(Replace(kMinimalCase, "{elements: 4}", "{nodes_s: [" + many_nodes + "]}"));
   EXPECT_EQ(nodes.key_path(), "blade.mesh.nodes_s");
-  EXPECT_NE(Message(nodes).find("at most 10001"), std::string::npos);
+  EXPECT_NE(Message(nodes).find("at most 2001"), std::string::npos);
 }
 
 TEST(CaseReader, FileErrorsAndFileSource) {
