@@ -1,5 +1,5 @@
-// Benchmarks of the eq. (1) assembly, the static residual, the rotating equilibrium and the
-// modal analysis for the general blade case (validation/support/test_cases.h), over the
+// Benchmarks of the eq. (1) assembly, the static residual, the rotating equilibrium, the
+// modal analysis and a time-integration step for the general blade case (validation/support/test_cases.h), over the
 // element count. Run single-threaded, e.g.
 //   taskset -c 1 build/bench/rotorbeam_bench --benchmark_min_time=0.2
 // Results and findings: bench/RESULTS.md.
@@ -14,6 +14,7 @@
 #include "rotorbeam/analysis/blade_system.h"
 #include "rotorbeam/analysis/equilibrium.h"
 #include "rotorbeam/analysis/modes.h"
+#include "rotorbeam/analysis/simulation.h"
 #include "rotorbeam/mbs/model.h"
 #include "support/test_cases.h"
 
@@ -136,6 +137,42 @@ void BM_Modes(benchmark::State& state) {
   SetCounters(state, s.model);
 }
 
+// Time integration of the articulated blade (three hinges, a rigid body, structural damping)
+// at 40 rad/s, 1 deg azimuth steps, free vibration after a tip pulse: the cost of one blade
+// step (residual evaluations, a factorization now and then), per step; 4 blades cost 4 times
+// that (each blade is its own system). Counter: Newton iterations per step.
+void BM_SimulateStep(benchmark::State& state) {
+  rotorbeam::Case c = rotorbeam::testing::ArticulatedBladeCase(kOmega);
+  c.blade.mesh.elements = static_cast<int>(state.range(0));
+  rotorbeam::Model model = rotorbeam::BuildModel(c);
+  rotorbeam::TimeFunction pulse;
+  pulse.type = rotorbeam::TimeFunction::Type::pulse;
+  pulse.start = 0.001;
+  pulse.duration = 0.005;
+  rotorbeam::AddPointLoad(&model, model.axis_length, Eigen::Vector3d(0, 50, 100),
+                          Eigen::Vector3d::Zero(), pulse);
+  rotorbeam::SimulationOptions o;
+  o.dt = 3.14159265 / 180 / kOmega;
+  o.t_end = 200 * o.dt;
+  long steps = 0, iterations = 0;
+  for (auto _ : state) {
+    const rotorbeam::SimulationResult r =
+        rotorbeam::Simulate(model, o, [](const rotorbeam::SimulationSample&) {});
+    if (!r.ok) {
+      state.SkipWithError(r.message.c_str());
+      break;
+    }
+    steps += r.steps;
+    iterations += r.iterations;
+  }
+  // Time / steps is the cost of a step (the start's equilibrium is included, ~2%).
+  state.counters["steps"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
+  state.counters["iterations_per_step"] = static_cast<double>(iterations) / std::max(1L, steps);
+  state.counters["model_elements"] = model.element_count();
+  state.SetComplexityN(state.range(0));
+}
+
 void ElementCounts(benchmark::internal::Benchmark* b) {
   for (int n : {10, 20, 40, 80, 320}) b->Arg(n);
   b->ArgName("N");
@@ -153,5 +190,7 @@ BENCHMARK(BM_Equilibrium)
     ->Complexity();
 BENCHMARK(BM_FullStepNewton)->Apply(ElementCounts)->Unit(benchmark::kMillisecond)->Complexity();
 BENCHMARK(BM_Modes)->Apply(ElementCounts)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_SimulateStep)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->ArgName("N")
+    ->Unit(benchmark::kMillisecond)->Complexity();
 
 BENCHMARK_MAIN();
