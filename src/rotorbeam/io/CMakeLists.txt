@@ -4,6 +4,7 @@ add_library(rotorbeam_io
   atomic_file.cc
   result_tables.cc
   time_series.cc
+  section_csv.cc
   bmodes_import.cc
 )
 target_include_directories(rotorbeam_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -11,7 +12,7 @@ target_link_libraries(rotorbeam_io PUBLIC rotorbeam_analysis nlohmann_json::nloh
                       PRIVATE yaml-cpp fmt::fmt)
 rotorbeam_warnings(rotorbeam_io)
 
-rotorbeam_test(io_test SOURCES test/case_reader_test.cc LIBS rotorbeam_io)
+rotorbeam_test(io_test SOURCES test/case_reader_test.cc test/section_csv_test.cc LIBS rotorbeam_io)
 
 # BModes import (issue 6): the library against BModes' own results and the published
 # rotating-cantilever table, and the command's exit codes.

@@ -9,6 +9,8 @@
 
 #include "rotorbeam/io/case_reader.h"
 
+#include "rotorbeam/io/section_csv.h"
+
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -351,6 +353,8 @@ class Reader {
   std::vector<SectionStation> ReadSections(const YAML::Node& node, const std::string& path,
                                            double length) const;
   SectionStation ReadSection(const YAML::Node& node, const std::string& path) const;
+  std::vector<SectionStation> ReadSectionsFile(const YAML::Node& node, const std::string& path,
+                                               double length) const;
   std::vector<PointMass> ReadPointMasses(const YAML::Node& node, const std::string& path,
                                          double length) const;
   std::vector<ExternalLoad> ReadLoads(const YAML::Node& node, const std::string& path,
@@ -770,11 +774,18 @@ RigidBodySpec Reader::ReadRigidBody(const YAML::Node& node, const std::string& p
 }
 
 BladeSpec Reader::ReadBlade(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path, {"axis", "sections", "point_masses", "loads", "mesh"},
-              "a map with the keys axis, sections, point_masses, loads, mesh");
+  const Map m(*this, node, path,
+              {"axis", "sections", "sections_file", "point_masses", "loads", "mesh"},
+              "a map with the keys axis, sections (or sections_file), point_masses, loads, mesh");
   BladeSpec blade;
   const double length = ReadAxis(m.Required("axis"), m.Path("axis"), &blade.axis);
-  blade.sections = ReadSections(m.Required("sections"), m.Path("sections"), length);
+  const YAML::Node* file = m.Find("sections_file");
+  if (file != nullptr && m.Find("sections") != nullptr) {
+    Fail(*file, m.Path("sections_file"), "expected sections or sections_file, not both");
+  }
+  blade.sections = file != nullptr
+                       ? ReadSectionsFile(*file, m.Path("sections_file"), length)
+                       : ReadSections(m.Required("sections"), m.Path("sections"), length);
   if (const YAML::Node* n = m.Find("point_masses")) {
     blade.point_masses = ReadPointMasses(*n, m.Path("point_masses"), length);
   }
@@ -836,6 +847,38 @@ double Reader::ReadAxis(const YAML::Node& node, const std::string& path,
     }
   }
   return length;
+}
+
+/// `blade.sections_file`: a CSV table (section_csv.h), relative to the case file's folder.
+std::vector<SectionStation> Reader::ReadSectionsFile(const YAML::Node& node,
+                                                     const std::string& path,
+                                                     double length) const {
+  const std::string name = ReadText(node, path);
+  const std::filesystem::path csv =
+      std::filesystem::path(file_).parent_path() / std::filesystem::path(name);
+  std::ifstream in(csv, std::ios::binary);
+  if (!in || std::filesystem::is_directory(csv)) {
+    Fail(node, path, fmt::format("cannot open the section table '{}'", csv.string()));
+  }
+  std::string text;
+  std::array<char, 65536> buffer;
+  while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
+    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) {
+      Fail(node, path, fmt::format("the section table is larger than the limit of {} MiB",
+                                   kMaxFileBytes >> 20));
+    }
+  }
+  const Reader table(csv.string());
+  const std::string yaml = SectionCsvToYaml(text, csv.string(), path);
+  YAML::Node rows;
+  try {
+    rows = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    table.Fail(e.mark, path, fmt::format("cannot read the table: {}", e.msg));
+  }
+  if (!rows.IsSequence()) table.Fail(YAML::Mark::null_mark(), path, "expected rows of stations");
+  return table.ReadSections(rows, path, length);
 }
 
 SectionStation Reader::ReadSection(const YAML::Node& node, const std::string& path) const {
