@@ -1,5 +1,7 @@
 #include "rotorbeam/analysis/blade_system.h"
 
+#include <cmath>
+#include <fmt/format.h>
 #include <numbers>
 #include <type_traits>
 #include <unsupported/Eigen/AutoDiff>
@@ -432,6 +434,23 @@ Eigen::Vector3d TipDisplacement(const Model& model, const Eigen::VectorXd& z) {
 double TipElasticTwist(const Model& model, const Eigen::VectorXd& z) {
   const int tip = Model::NodeOffset(model.element_count()) - kNodeDofs;
   return model.elements.back().E.col(0).dot(z.segment<3>(tip + 3));
+}
+
+std::string DescribeDof(const Model& model, int i) {
+  if (i >= model.flexible_dofs()) return "hinge " + model.chain.hinges[i - model.flexible_dofs()].name;
+  const int full = i + kNodeDofs, k = full % 10;
+  static const char* kNodal[] = {"translation x", "translation y", "translation z",
+                                 "rotation x",    "rotation y",    "rotation z"};
+  static const char* kEnd[] = {"axial strain at end A", "twist rate at end A",
+                               "axial strain at end B", "twist rate at end B"};
+  return k < kNodeDofs ? fmt::format("node {}, {}", full / 10, kNodal[k])
+                       : fmt::format("element {}, {}", full / 10 + 1, kEnd[k - kNodeDofs]);
+}
+
+std::string FirstNonFinite(const Model& model, const Eigen::VectorXd& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v(i))) return DescribeDof(model, static_cast<int>(i));
+  return {};
 }
 
 }  // namespace rotorbeam

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <string>
 
 #include "rotorbeam/mbs/model.h"
 
@@ -75,6 +76,13 @@ Eigen::VectorXd CalcResidual(const Model& model, const Eigen::VectorXd& z,
 
 /// Root loads in a static state.
 RootLoads CalcRootLoads(const Model& model, const Eigen::VectorXd& z, const BladeDrive& drive);
+
+/// Where generalized coordinate i is, for messages: "node 3, rotation y", "element 2,
+/// twist rate at end B", "hinge lag".
+std::string DescribeDof(const Model& model, int i);
+
+/// The first non-finite (NaN or inf) entry of v, described; empty when all are finite.
+std::string FirstNonFinite(const Model& model, const Eigen::VectorXd& v);
 
 /// Tip results relative to the FFR: translation of the last node and the elastic twist
 /// (its rotation vector along the tip element axis, paper theta_flex) [rad].

@@ -31,6 +31,7 @@ struct NewtonOutcome {
   bool converged = false;
   int iterations = 0;
   double residual = 0;
+  std::string nonfinite;  // where NaN or inf appeared, if they did
 };
 
 // Newton at load factor lambda from q (updated in place).
@@ -46,7 +47,10 @@ NewtonOutcome Newton(const Model& model, double omega, double lambda,
     out.residual = r;
     // Load scale: the residual's own parts, so that the test is unit-consistent.
     const double scale = lin.f_internal.norm() + (lin.residual - lin.f_internal).norm();
-    if (!std::isfinite(r)) return out;
+    if (!std::isfinite(r)) {
+      out.nonfinite = FirstNonFinite(model, lin.residual);
+      return out;
+    }
     if (r <= std::max(opt.tolerance * scale, floor.force)) {
       out.converged = true;
       return out;
@@ -126,8 +130,9 @@ EquilibriumResult SolveEquilibrium(const Model& model, double omega,
       res.residual = o.residual;
       res.message = fmt::format(
           "equilibrium did not converge: continuation stopped at {:.4g} of the load "
-          "(omega^2, gravity, external loads), residual {:.3e} after {} Newton iterations",
-          lambda, o.residual, res.iterations);
+          "(omega^2, gravity, external loads), residual {:.3e} after {} Newton iterations{}",
+          lambda, o.residual, res.iterations,
+          o.nonfinite.empty() ? "" : "; a non-finite value (NaN or inf) appeared at " + o.nonfinite);
       return res;
     }
   }

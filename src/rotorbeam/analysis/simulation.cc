@@ -70,7 +70,11 @@ class Integrator {
       const Linearization lin =
           EvaluateBlade(model_, z, zd, x, drive, refresh ? Jacobians::all : Jacobians::none);
       ++res->iterations;
-      if (!lin.residual.allFinite()) return false;
+      if (!lin.residual.allFinite()) {
+        nonfinite_ = fmt::format("a non-finite value (NaN or inf) in the equations at {}",
+                                 FirstNonFinite(model_, lin.residual));
+        return false;
+      }
       if (refresh) {
         const SparseMatrix S = lin.M + gamma_p * lin.D + beta_p * lin.K;
         it->lu.compute(S);
@@ -80,7 +84,11 @@ class Integrator {
         ++res->factorizations;
       }
       const Eigen::VectorXd dx = it->lu.solve(-lin.residual);
-      if (!dx.allFinite()) return false;
+      if (!dx.allFinite()) {
+        nonfinite_ = fmt::format("a non-finite Newton correction at {} (singular iteration matrix?)",
+                                 FirstNonFinite(model_, dx));
+        return false;
+      }
       x += dx;
       const double dz = beta_p * dx.lpNorm<Eigen::Infinity>();
       // Converged when the error left is below 1e-8 of the step's change of z: a relative
@@ -108,6 +116,9 @@ class Integrator {
     return false;
   }
 
+  /// Where the last failed step met NaN or inf (empty if it did not).
+  const std::string& nonfinite() const { return nonfinite_; }
+
   // Advances by h, halving where Newton fails.
   bool Advance(int blade, double t, double h, int depth, BladeState* s, Iteration* it,
                SimulationResult* res) {
@@ -126,6 +137,7 @@ class Integrator {
   const SimulationOptions& opt_;
   AlphaParameters p_;
   double floor_;
+  std::string nonfinite_;  // set when a step met NaN or inf, and where
 };
 
 BladeSample Sample(const Model& model, int blade, double t, const BladeState& s) {
@@ -196,8 +208,9 @@ SimulationResult Simulate(const Model& model, const SimulationOptions& opt,
           res.t_reached = t;
           res.message = fmt::format(
               "simulate: Newton's method did not converge at t = {:.6g} s{} even with the step "
-              "halved {} times",
-              t, nb > 1 ? fmt::format(" (blade {})", b + 1) : "", opt.max_halvings);
+              "halved {} times{}",
+              t, nb > 1 ? fmt::format(" (blade {})", b + 1) : "", opt.max_halvings,
+              integrator.nonfinite().empty() ? "" : "; last: " + integrator.nonfinite());
           return res;
         }
       }

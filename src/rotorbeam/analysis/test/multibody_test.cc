@@ -5,6 +5,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "rotorbeam/analysis/blade_system.h"
 #include "support/test_cases.h"
 
@@ -85,6 +87,26 @@ TEST(Multibody, MassMatrixWithHingesIsSymmetricPositiveDefinite) {
       EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::all).M;
   EXPECT_LT((M - M.transpose()).norm(), 1e-13 * M.norm());
   EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(M).info(), Eigen::Success);
+}
+
+}  // namespace
+}  // namespace rotorbeam
+
+namespace rotorbeam {
+namespace {
+
+TEST(Multibody, MessagesNameTheCoordinateWhereNaNAppears) {
+  const Model m = BuildModel(testing::ArticulatedBladeCase());
+  // Generalized coordinates: element 1's differential DOFs first (the root node is clamped),
+  // then node 1, ...; the hinges last.
+  EXPECT_EQ(DescribeDof(m, 0), "element 1, axial strain at end A");
+  EXPECT_EQ(DescribeDof(m, 4), "node 1, translation x");
+  EXPECT_EQ(DescribeDof(m, 8), "node 1, rotation y");
+  EXPECT_EQ(DescribeDof(m, m.HingeIndex(1)), "hinge lag");
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(m.free_dofs());
+  EXPECT_EQ(FirstNonFinite(m, v), "");
+  v(14) = std::numeric_limits<double>::quiet_NaN();  // full index 20: node 2
+  EXPECT_EQ(FirstNonFinite(m, v), "node 2, translation x");
 }
 
 }  // namespace
