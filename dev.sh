@@ -50,7 +50,11 @@ test_sanitized() {
   CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" \
         -DROTORBEAM_SANITIZE=ON -DROTORBEAM_PYTHON_PACKAGE=OFF -DROTORBEAM_BENCHMARKS=OFF
   cmake --build build-asan -j "$JOBS"
-  ctest --test-dir build-asan --output-on-failure -j "$JOBS"
+  # The two 1000-period energy runs take minutes under the sanitizers (80 times their
+  # Release time); the Release pass runs them, and the shorter simulation tests run the same
+  # code here.
+  ctest --test-dir build-asan --output-on-failure -j "$JOBS" \
+        -E 'Simulation\.(EnergyIsConservedOverAThousandPeriodsAtRest|JacobiIntegralIsConservedOverAThousandPeriodsInRotation)'
 }
 
 # Seeds: fuzz/seed, fuzz/regression, the example cases and the bad-input files; what the
