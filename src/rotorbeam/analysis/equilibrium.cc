@@ -57,7 +57,16 @@ NewtonOutcome Newton(const Model& model, double omega, double lambda,
     }
     if (it == opt.max_iterations) return out;
     lu.compute(lin.K);
-    if (lu.info() != Eigen::Success) return out;
+    if (lu.info() != Eigen::Success) {
+      // A singular tangent: a hinge without spring where nothing holds it yet (an articulated
+      // blade at rest). Its residual row is zero there, so a tiny stiffness on the diagonal
+      // (1e-10 of the largest) leaves it where it is and the rest is solved as before.
+      SparseMatrix K = lin.K;
+      const double d = 1e-10 * K.diagonal().cwiseAbs().maxCoeff();
+      for (int i = 0; i < K.rows(); ++i) K.coeffRef(i, i) += d;
+      lu.compute(K);
+      if (lu.info() != Eigen::Success) return out;
+    }
     const Eigen::VectorXd dq = lu.solve(-lin.residual);
     if (!dq.allFinite()) return out;
     // A Newton correction below 1e-10 of q: with quadratic convergence the error is far

@@ -856,10 +856,14 @@ std::vector<SectionStation> Reader::ReadSectionsFile(const YAML::Node& node,
   const std::string name = ReadText(node, path);
   const std::filesystem::path csv =
       std::filesystem::path(file_).parent_path() / std::filesystem::path(name);
-  std::ifstream in(csv, std::ios::binary);
-  if (!in || std::filesystem::is_directory(csv)) {
-    Fail(node, path, fmt::format("cannot open the section table '{}'", csv.string()));
+  // A regular file only: a pipe or a device could block or never end.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(csv, ec)) {
+    Fail(node, path, fmt::format("cannot open the section table '{}' (not a regular file)",
+                                 csv.string()));
   }
+  std::ifstream in(csv, std::ios::binary);
+  if (!in) Fail(node, path, fmt::format("cannot open the section table '{}'", csv.string()));
   std::string text;
   std::array<char, 65536> buffer;
   while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
