@@ -181,11 +181,7 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
     res.message = "modes: the eigen-solver did not converge";
     return res;
   }
-  // The largest elastic stiffness: the scale of "no strain" in a mode.
-  double strain_scale = 0;
-  for (int k = 0; k < lin.K_elastic.outerSize(); ++k)
-    for (SparseMatrix::InnerIterator it(lin.K_elastic, k); it; ++it)
-      strain_scale = std::max(strain_scale, std::abs(it.value()));
+  const double lambda_max = lambda.cwiseAbs().maxCoeff();
   for (Eigen::Index i = 0; i < lambda.size(); ++i) {
     const std::complex<double> l = lambda(i);
     if (l.imag() < -1e-9 * std::abs(l)) continue;  // keep one of each conjugate pair
@@ -205,10 +201,10 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
     m.energy = SplitEnergy(model, q, r);
     const double potential = std::abs(r.dot(lin.K * r));
     const double strain = std::abs(r.dot(lin.K_elastic * r));
-    // A free hinge's zero-frequency mode has neither strain nor potential energy (both at
-    // round-off): rigid too.
-    const bool unstrained = strain <= 1e-9 * strain_scale * r.squaredNorm();
-    m.type = strain < 0.01 * potential || unstrained ? "rigid" : TypeOf(m.energy);
+    // A free hinge's zero-frequency mode (|lambda| at round-off beside the other modes') has
+    // neither strain nor potential energy, both at round-off: rigid too.
+    const bool free_motion = std::abs(l) <= 1e-6 * lambda_max;
+    m.type = strain < 0.01 * potential || free_motion ? "rigid" : TypeOf(m.energy);
     m.shape = std::move(r);
     m.blade = blade;
     res.modes.push_back(std::move(m));
