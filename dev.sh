@@ -5,11 +5,11 @@
 #                   1. the Release build in build/ and every test (CTest);
 #                   2. every test again, built with clang, AddressSanitizer and
 #                      UndefinedBehaviorSanitizer in build-asan/;
-#                   3. the case reader's libFuzzer target, built with clang in build-fuzz/,
+#                   3. the case reader's libFuzzer target, built in the same build-asan/,
 #                      for FUZZ_SECONDS (default 60) seconds (fuzz/README.md).
 # and for development:
 #   ./dev.sh build            install what is missing, build build/
-#   ./dev.sh fuzz [SECONDS]   step 3 alone, for SECONDS (default 60), corpus kept in build-fuzz/
+#   ./dev.sh fuzz [SECONDS]   step 3 alone, for SECONDS (default 60), corpus kept in build-asan/fuzz-run/
 set -euo pipefail
 cd "$(dirname "$0")"
 BUILD=${BUILD:-build}
@@ -42,13 +42,20 @@ build() {
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 
+# One clang build serves the sanitized tests and the fuzzer: everything with ASan + UBSan and
+# libFuzzer's coverage instrumentation (fuzzer-no-link), the fuzz target in it too.
+configure_sanitized() {
+  CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" \
+        -DROTORBEAM_SANITIZE=ON -DROTORBEAM_FUZZ=ON -DROTORBEAM_PYTHON_PACKAGE=OFF \
+        -DROTORBEAM_BENCHMARKS=OFF
+}
+
 # clang, which compiles the automatic differentiation under the sanitizers about 2.5 times
 # faster than GCC (GCC has the Release build); -O1 -g: -O0 makes the nested automatic
 # differentiation too slow, higher levels can hide errors and blur the stacks. Debug keeps
 # Eigen's and our assertions.
 test_sanitized() {
-  CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" \
-        -DROTORBEAM_SANITIZE=ON -DROTORBEAM_PYTHON_PACKAGE=OFF -DROTORBEAM_BENCHMARKS=OFF
+  configure_sanitized
   cmake --build build-asan -j "$JOBS"
   # The two 1000-period energy runs take minutes under the sanitizers (80 times their
   # Release time); the Release pass runs them, and the shorter simulation tests run the same
@@ -58,26 +65,24 @@ test_sanitized() {
 }
 
 # Seeds: fuzz/seed, fuzz/regression, the example cases and the bad-input files; what the
-# fuzzer adds goes to build-fuzz/corpus, a finding to build-fuzz/artifacts.
+# fuzzer adds goes to build-asan/fuzz-run/corpus, a finding to build-asan/fuzz-run/artifacts.
 fuzz() {
   local seconds=$1
-  CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" \
-        -DROTORBEAM_FUZZ=ON -DROTORBEAM_SANITIZE=ON -DROTORBEAM_PYTHON_PACKAGE=OFF \
-        -DROTORBEAM_BENCHMARKS=OFF
-  cmake --build build-fuzz -j "$JOBS" --target case_reader_fuzz
-  mkdir -p build-fuzz/corpus build-fuzz/artifacts
-  echo "fuzzing the case reader for $seconds s (log: build-fuzz/fuzz.log)"
-  if ! build-fuzz/fuzz/case_reader_fuzz -max_total_time="$seconds" -timeout=10 \
+  configure_sanitized
+  cmake --build build-asan -j "$JOBS" --target case_reader_fuzz
+  mkdir -p build-asan/fuzz-run/corpus build-asan/fuzz-run/artifacts
+  echo "fuzzing the case reader for $seconds s (log: build-asan/fuzz-run/fuzz.log)"
+  if ! build-asan/fuzz/case_reader_fuzz -max_total_time="$seconds" -timeout=10 \
          -rss_limit_mb=1024 -max_len=8192 -dict=fuzz/case.dict -print_final_stats=1 \
-         -artifact_prefix=build-fuzz/artifacts/ \
-         build-fuzz/corpus fuzz/seed fuzz/regression cases validation/bad_input \
-         >build-fuzz/fuzz.log 2>&1; then
-    tail -n 60 build-fuzz/fuzz.log
+         -artifact_prefix=build-asan/fuzz-run/artifacts/ \
+         build-asan/fuzz-run/corpus fuzz/seed fuzz/regression cases validation/bad_input \
+         >build-asan/fuzz-run/fuzz.log 2>&1; then
+    tail -n 60 build-asan/fuzz-run/fuzz.log
     echo "FAIL: the fuzzer found an input that crashes, leaks, hangs or runs out of memory:" \
-         build-fuzz/artifacts/* >&2
+         build-asan/fuzz-run/artifacts/* >&2
     return 1
   fi
-  grep -E '^Done|stat::number_of_executed_units|stat::peak_rss_mb' build-fuzz/fuzz.log
+  grep -E '^Done|stat::number_of_executed_units|stat::peak_rss_mb' build-asan/fuzz-run/fuzz.log
 }
 
 case "${1:-}" in

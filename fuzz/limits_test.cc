@@ -14,6 +14,19 @@
 #include "read_and_build.h"
 #include "rotorbeam/mbs/input_error.h"
 
+// AddressSanitizer's shadow memory and quarantine inflate the peak: the budget is for the
+// uninstrumented program. GCC says so by __SANITIZE_ADDRESS__, clang by __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define ROTORBEAM_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ROTORBEAM_UNDER_ASAN 1
+#endif
+#endif
+#ifndef ROTORBEAM_UNDER_ASAN
+#define ROTORBEAM_UNDER_ASAN 0
+#endif
+
 namespace rotorbeam {
 namespace {
 
@@ -178,7 +191,7 @@ TEST(CaseLimits, LargestInputsStayUnderTheMemoryBudget) {
   const Case largest = ReadCaseString(
       Blade(axis.str(), sections.str(), "  mesh: {elements: 2000}\n"), "largest.yaml");
   EXPECT_GT(BuildModel(largest).element_count(), 3900);
-#if defined(__SANITIZE_ADDRESS__)
+#if ROTORBEAM_UNDER_ASAN
   GTEST_SKIP() << "peak " << PeakMegabytes() << " MB under AddressSanitizer, not checked";
 #endif
   EXPECT_LT(PeakMegabytes(), kBudgetMegabytes);
