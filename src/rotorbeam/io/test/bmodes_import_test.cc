@@ -25,6 +25,7 @@
 #include "rotorbeam/io/case_reader.h"
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/model.h"
+#include "rotorbeam/section/section_table.h"
 
 namespace rotorbeam {
 namespace {
@@ -74,29 +75,8 @@ std::vector<double> UndampedFrequencies(const Model& m, double omega) {
 // The case as BModes discretizes it: each element's properties constant, sampled at its
 // midpoint (BModes.f90, "interpolate for tower or blade element props").
 Case SampledAtElementMidpoints(Case c) {
-  const std::vector<SectionStation> table = c.blade.sections;
-  const auto at = [&](double s) {
-    std::size_t k = 1;
-    while (k + 1 < table.size() && table[k].s < s) ++k;
-    const SectionStation& a = table[k - 1];
-    const SectionStation& b = table[k];
-    const double t = (s - a.s) / (b.s - a.s);
-    const auto mix = [t](double x, double y) { return x + t * (y - x); };
-    SectionStation r;
-    r.I00 = mix(a.I00, b.I00);
-    r.I10 = mix(a.I10, b.I10);
-    r.I01 = mix(a.I01, b.I01);
-    r.I20 = mix(a.I20, b.I20);
-    r.I02 = mix(a.I02, b.I02);
-    r.I11 = mix(a.I11, b.I11);
-    r.EA = mix(a.EA, b.EA);
-    r.EI_flap = mix(a.EI_flap, b.EI_flap);
-    r.EI_lag = mix(a.EI_lag, b.EI_lag);
-    r.EI_cross = mix(a.EI_cross, b.EI_cross);
-    r.GJ = mix(a.GJ, b.GJ);
-    r.tension_center = a.tension_center + t * (b.tension_center - a.tension_center);
-    return r;
-  };
+  const SectionTable table(c.blade.sections);
+  const auto at = [&](double s) { return table.At(s); };
   const std::vector<double>& nodes = c.blade.mesh.nodes_s;
   c.blade.sections.clear();
   for (std::size_t e = 0; e + 1 < nodes.size(); ++e) {
