@@ -74,6 +74,17 @@ constexpr std::string_view kIntTag = "tag:yaml.org,2002:int";
 /// What a number must satisfy besides being finite.
 enum class Bound { any, non_negative, positive };
 
+/// Reads `in` into `text`, stopping one block past `limit` bytes, so that a huge file (or
+/// an endless stream) is refused without being read whole; false when it is over the limit.
+bool ReadAtMost(std::istream& in, std::size_t limit, std::string* text) {
+  std::array<char, 65536> buffer;
+  while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
+    text->append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    if (text->size() > limit) return false;
+  }
+  return true;
+}
+
 /// A scalar's text, shortened and with control characters escaped, for messages.
 std::string Excerpt(const std::string& text) {
   constexpr std::size_t kMax = 40;
@@ -865,13 +876,9 @@ std::vector<SectionStation> Reader::ReadSectionsFile(const YAML::Node& node,
   std::ifstream in(csv, std::ios::binary);
   if (!in) Fail(node, path, fmt::format("cannot open the section table '{}'", csv.string()));
   std::string text;
-  std::array<char, 65536> buffer;
-  while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
-    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) {
-      Fail(node, path, fmt::format("the section table is larger than the limit of {} MiB",
-                                   kMaxFileBytes >> 20));
-    }
+  if (!ReadAtMost(in, kMaxFileBytes, &text)) {
+    Fail(node, path, fmt::format("the section table is larger than the limit of {} MiB",
+                                 kMaxFileBytes >> 20));
   }
   const Reader table(csv.string());
   const std::string yaml = SectionCsvToYaml(text, csv.string(), path);
@@ -1222,16 +1229,10 @@ Case ReadCaseFile(const std::string& path) {
                      fmt::format("cannot open the case file: {}",
                                  error != 0 ? std::strerror(error) : "unknown error"));
   }
-  // Read at most one byte past the limit, so that a huge file (or endless pipe) is refused
-  // without being read whole.
   std::string text;
-  std::array<char, 65536> buffer;
-  while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
-    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) {
-      throw InputError(path, "", fmt::format("the case file is larger than the limit of {} MiB",
-                                             kMaxFileBytes >> 20));
-    }
+  if (!ReadAtMost(in, kMaxFileBytes, &text)) {
+    throw InputError(path, "", fmt::format("the case file is larger than the limit of {} MiB",
+                                           kMaxFileBytes >> 20));
   }
   if (in.bad()) throw InputError(path, "", "cannot read the case file: read error");
   return Reader(path).ReadCase(text);
