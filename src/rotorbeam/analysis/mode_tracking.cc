@@ -4,12 +4,13 @@
 #include <complex>
 #include <limits>
 
+#include "rotorbeam/math/real_sparse_product.h"
+
 namespace rotorbeam {
 
 namespace {
 
-// The shapes as columns, and M times them (M is real: its products with the real and the
-// imaginary parts).
+// The shapes as columns, and M times them.
 struct WeightedShapes {
   Eigen::MatrixXcd x, Mx;
 };
@@ -19,8 +20,7 @@ WeightedShapes Weigh(const std::vector<Eigen::VectorXcd>& shapes,
   WeightedShapes w;
   w.x.resize(M.rows(), static_cast<Eigen::Index>(shapes.size()));
   for (size_t j = 0; j < shapes.size(); ++j) w.x.col(j) = shapes[j];
-  const Eigen::MatrixXd re = M * Eigen::MatrixXd(w.x.real()), im = M * Eigen::MatrixXd(w.x.imag());
-  w.Mx = re.cast<std::complex<double>>() + std::complex<double>(0, 1) * im.cast<std::complex<double>>();
+  w.Mx = RealSparseTimes(M, w.x);
   return w;
 }
 

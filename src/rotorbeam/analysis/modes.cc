@@ -12,6 +12,7 @@
 #include "rotorbeam/analysis/blade_system.h"
 #include "rotorbeam/analysis/bordered_band_lu.h"
 #include "rotorbeam/ffr/section_moments.h"
+#include "rotorbeam/math/real_sparse_product.h"
 
 namespace rotorbeam {
 namespace {
@@ -67,56 +68,92 @@ class StateSpaceShiftInvert {
   BorderedBandLU lu_;
 };
 
-// Kinetic-energy split of a mode shape r (velocity lambda r; the common factor cancels)
-// into translation along the axis, in the rotor plane across it, normal to it, and the
-// rotation about the axis (SPEC.md `energy_fractions`). A hinge angle moves the blade rigidly:
-// its points by n_j x (x - o_j), its sections by n_j.
-EnergyFractions SplitEnergy(const Model& model, const Eigen::VectorXd& q,
-                            const Eigen::VectorXcd& r) {
-  using Vec3c = Eigen::Vector3cd;
-  const int nf = model.flexible_dofs();
-  const Eigen::VectorXd full_q = ExpandToFull(model, q);
-  Eigen::VectorXcd full_r = Eigen::VectorXcd::Zero(model.full_dofs());
-  full_r.tail(nf) = r.head(nf);
-  std::vector<double> beta(model.hinge_count());
-  for (int j = 0; j < model.hinge_count(); ++j) beta[j] = q(model.HingeIndex(j));
-  const ChainState<double> chain = EvaluateChain<double>(model.chain, {}, beta, beta, beta);
-  EnergyFractions f;
-  for (int e = 0; e < model.element_count(); ++e) {
-    const BeamElement& el = model.elements[e];
-    const SpanBasis b = SpanBasisAt(model, e);
-    const Eigen::Vector3d &t = b.axial, &lag = b.lag, &flap = b.flap;
-    const Vector16d qe = full_q.segment<kElementDofs>(Model::ElementOffset(e));
-    const Eigen::Matrix<std::complex<double>, 16, 1> re =
-        full_r.segment<kElementDofs>(Model::ElementOffset(e));
-    auto add = [&](const SectionPoint& p, double w) {
-      Vec3c u = p.S.topRows<3>().cast<std::complex<double>>() * re;
-      Vec3c th = p.S.bottomRows<3>().cast<std::complex<double>>() * re;
-      const Eigen::Vector3d x = p.X + p.S.topRows<3>() * qe;
-      for (int j = 0; j < model.hinge_count(); ++j) {
-        const std::complex<double> rj = r(model.HingeIndex(j));
-        u += rj * Vec3c(chain.ffr.n[j].cross(x - chain.ffr.o[j]).cast<std::complex<double>>());
-        th += rj * Vec3c(chain.ffr.n[j].cast<std::complex<double>>());
-      }
-      const SectionMomentsFFR<double> sm =
-          RotateSectionMoments<double>(p, Eigen::Vector3d(p.S.bottomRows<3>() * qe));
-      const double m = w * p.I00;
-      f.axial += m * std::norm(t.dot(u));
-      f.lag += m * std::norm(lag.dot(u));
-      f.flap += m * std::norm(flap.dot(u));
-      f.torsion += w * t.dot(sm.J2 * t) * std::norm(t.dot(th));
-    };
-    for (const SectionPoint& p : el.points) add(p, p.weight);
-    for (const SectionPoint& p : el.lumped) add(p, 1.0);
+// Kinetic-energy split of mode shapes r (velocity lambda r; the common factor cancels) into
+// translation along the axis, in the rotor plane across it, normal to it, and the rotation
+// about the axis (SPEC.md `energy_fractions`). A hinge angle moves the blade rigidly: its
+// points by n_j x (x - o_j), its sections by n_j. Each of the four is, at a mass point, a
+// fixed real combination of the element's DOFs and the hinge angles: the rows are formed
+// once at the equilibrium q, and each mode costs four dot products per point.
+class EnergySplit {
+ public:
+  EnergySplit(const Model& model, const Eigen::VectorXd& q) : model_(model) {
+    const Eigen::VectorXd full_q = ExpandToFull(model, q);
+    const int nh = model.hinge_count();
+    std::vector<double> beta(nh);
+    for (int j = 0; j < nh; ++j) beta[j] = q(model.HingeIndex(j));
+    const ChainState<double> chain = EvaluateChain<double>(model.chain, {}, beta, beta, beta);
+    for (int e = 0; e < model.element_count(); ++e) {
+      const BeamElement& el = model.elements[e];
+      const SpanBasis b = SpanBasisAt(model, e);
+      Eigen::Matrix3d dirs;  // rows: axial, lag, flap
+      dirs << b.axial.transpose(), b.lag.transpose(), b.flap.transpose();
+      const Vector16d qe = full_q.segment<kElementDofs>(Model::ElementOffset(e));
+      auto add = [&](const SectionPoint& p, double w) {
+        Point pt;
+        pt.offset = Model::ElementOffset(e);
+        pt.rows.topRows<3>() = dirs * p.S.topRows<3>();
+        pt.rows.row(3) = b.axial.transpose() * p.S.bottomRows<3>();
+        pt.hinge.resize(4, nh);
+        const Eigen::Vector3d x = p.X + p.S.topRows<3>() * qe;
+        for (int j = 0; j < nh; ++j) {
+          pt.hinge.col(j).head<3>() = dirs * chain.ffr.n[j].cross(x - chain.ffr.o[j]);
+          pt.hinge(3, j) = b.axial.dot(chain.ffr.n[j]);
+        }
+        const SectionMomentsFFR<double> sm =
+            RotateSectionMoments<double>(p, Eigen::Vector3d(p.S.bottomRows<3>() * qe));
+        pt.weight << w * p.I00, w * p.I00, w * p.I00, w * b.axial.dot(sm.J2 * b.axial);
+        points_.push_back(pt);
+      };
+      for (const SectionPoint& p : el.points) add(p, p.weight);
+      for (const SectionPoint& p : el.lumped) add(p, 1.0);
+    }
   }
-  const double sum = f.flap + f.lag + f.torsion + f.axial;
-  if (sum > 0) {
-    f.flap /= sum;
-    f.lag /= sum;
-    f.torsion /= sum;
-    f.axial /= sum;
+
+  EnergyFractions operator()(const Eigen::VectorXcd& r) const {
+    const int nf = model_.flexible_dofs(), nh = model_.hinge_count();
+    // real and imaginary parts apart: the rows are real
+    Eigen::VectorXd re = Eigen::VectorXd::Zero(model_.full_dofs()), im = re;
+    re.tail(nf) = r.head(nf).real();
+    im.tail(nf) = r.head(nf).imag();
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxHinges, 1> hre(nh), him(nh);
+    for (int j = 0; j < nh; ++j) {
+      hre(j) = r(model_.HingeIndex(j)).real();
+      him(j) = r(model_.HingeIndex(j)).imag();
+    }
+    Eigen::Vector4d e = Eigen::Vector4d::Zero();  // axial, lag, flap, torsion
+    for (const Point& p : points_) {
+      const Eigen::Vector4d vr = p.rows * re.segment<kElementDofs>(p.offset) + p.hinge * hre;
+      const Eigen::Vector4d vi = p.rows * im.segment<kElementDofs>(p.offset) + p.hinge * him;
+      e += p.weight.cwiseProduct(vr.cwiseAbs2() + vi.cwiseAbs2());
+    }
+    EnergyFractions f{.flap = e(2), .lag = e(1), .torsion = e(3), .axial = e(0)};
+    const double sum = e.sum();
+    if (sum > 0) {
+      f.flap /= sum;
+      f.lag /= sum;
+      f.torsion /= sum;
+      f.axial /= sum;
+    }
+    return f;
   }
-  return f;
+
+ private:
+  struct Point {
+    int offset;                                  // the element's first DOF in the full vector
+    Eigen::Matrix<double, 4, kElementDofs> rows;  // the four components by the element's DOFs
+    Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxHinges> hinge;  // ... by hinge angle
+    Eigen::Vector4d weight;  // mass (three times) and torsional inertia t^T J2 t
+  };
+  const Model& model_;
+  std::vector<Point> points_;
+};
+
+// |r^H A r| for each column r of R, A real.
+Eigen::VectorXd QuadraticForms(const SparseMatrix& A, const Eigen::MatrixXcd& R) {
+  const Eigen::MatrixXcd AR = RealSparseTimes(A, R);
+  Eigen::VectorXd out(R.cols());
+  for (Eigen::Index c = 0; c < R.cols(); ++c) out(c) = std::abs(R.col(c).dot(AR.col(c)));
+  return out;
 }
 
 std::string TypeOf(const EnergyFractions& f) {
@@ -267,10 +304,7 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
       if (nodal && std::abs(r(j)) > std::abs(r(k))) k = j;
     }
     if (std::abs(r(k)) > 0) r /= r(k);
-    m.energy = SplitEnergy(model, q, r);
-    const double potential = std::abs(r.dot(lin.K * r));
-    const double strain = std::abs(r.dot(lin.K_elastic * r));
-    m.type = strain < 0.01 * potential || free_motion ? "rigid" : TypeOf(m.energy);
+    m.type = free_motion ? "rigid" : "";
     m.shape = std::move(r);
     m.blade = blade;
     res.modes.push_back(std::move(m));
@@ -289,6 +323,18 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
   std::sort(res.modes.begin(), res.modes.end(),
             [](const Mode& a, const Mode& b) { return a.frequency_hz < b.frequency_hz; });
   if (static_cast<int>(res.modes.size()) > count) res.modes.resize(count);
+  // Energies and types of the modes kept: rigid where the strain energy is below 1% of the
+  // potential energy.
+  Eigen::MatrixXcd shapes(n, static_cast<Eigen::Index>(res.modes.size()));
+  for (size_t i = 0; i < res.modes.size(); ++i) shapes.col(i) = res.modes[i].shape;
+  const Eigen::VectorXd potential = QuadraticForms(lin.K, shapes);
+  const Eigen::VectorXd strain = QuadraticForms(lin.K_elastic, shapes);
+  const EnergySplit split(model, q);
+  for (size_t i = 0; i < res.modes.size(); ++i) {
+    Mode& m = res.modes[i];
+    m.energy = split(m.shape);
+    if (m.type.empty()) m.type = strain(i) < 0.01 * potential(i) ? "rigid" : TypeOf(m.energy);
+  }
   res.M = lin.M;
   res.K = lin.K;
   res.ok = true;
