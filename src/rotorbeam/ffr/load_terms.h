@@ -17,7 +17,7 @@ namespace rotorbeam {
 Vector16d CalcBodyLoads(const BeamElement& el, const Vector16d& q, const Vector16d& qd,
                         const FrameMotion& m, ShapeFunctions sf);
 
-/// The same with its exact Jacobians d/dq and d/dqd (automatic differentiation).
+/// The same with its exact Jacobians d/dq and d/dqd (analytic, CalcSectionLoadsAndJacobians).
 void CalcBodyLoadsAndJacobians(const BeamElement& el, const Vector16d& q, const Vector16d& qd,
                                const FrameMotion& m, ShapeFunctions sf, Vector16d* Q,
                                Matrix16d* dQ_dq, Matrix16d* dQ_dqd);
