@@ -1,8 +1,8 @@
 #pragma once
 // The blade assembly of blade_system.cc for NH hinges (templates), included by the five
 // blade_assembly_<NH>.cc, one explicit instantiation of AssembleFor<NH> each, so that the
-// hinge counts compile side by side (the automatic differentiation types make each a long
-// translation unit). Only for those files; the entry point is blade_assembly.h.
+// hinge counts compile side by side (the chain's automatic differentiation types make each a
+// long translation unit). Only for those files; the entry point is blade_assembly.h.
 
 #include "rotorbeam/analysis/blade_assembly.h"  // first: Eigen/Core before Eigen's AutoDiff
 
@@ -12,6 +12,7 @@
 #include <vector>
 #include "rotorbeam/beam/strain_energy.h"
 #include "rotorbeam/ffr/load_terms.h"
+#include "rotorbeam/ffr/point_load_jacobian.h"
 #include "rotorbeam/ffr/point_loads.h"
 #include "rotorbeam/mbs/time_functions.h"
 
@@ -34,38 +35,26 @@ Eigen::Vector3d Values(const Vec3<T>& v) {
   return {Value(v(0)), Value(v(1)), Value(v(2))};
 }
 
-// A chain quantity (double, or AD in the 3 NH hinge variables beta, beta', beta'') as a point
-// scalar P (double, or AD in 12 + 3 NH variables: the point's S r_I and S r_I' first, then
-// the chain's).
-template <typename P, typename C>
-P Lift(const C& x) {
-  if constexpr (std::is_same_v<P, C>) {
-    return x;
-  } else if constexpr (std::is_same_v<C, double>) {
-    return P(x);
-  } else {
-    typename P::DerType d = P::DerType::Zero();
-    d.template tail<C::DerType::RowsAtCompileTime>() = x.derivatives();
-    return P(x.value(), d);
-  }
-}
-template <typename P, typename C>
-Vec3<P> Lift3(const Vec3<C>& v) {
-  return {Lift<P>(v(0)), Lift<P>(v(1)), Lift<P>(v(2))};
-}
-
-// Derivative row of a scalar (zero-width for double).
-template <int L, typename P>
-Eigen::Matrix<double, 1, L> Row(const P& x) {
-  if constexpr (std::is_same_v<P, double>) {
-    return Eigen::Matrix<double, 1, L>::Zero();
+// Gradient of a chain scalar (double, or AD in the 3 NH chain variables beta, beta', beta'').
+template <int NH, typename C>
+Eigen::Matrix<double, 1, 3 * NH> ChainRow(const C& x) {
+  if constexpr (std::is_same_v<C, double>) {
+    return Eigen::Matrix<double, 1, 3 * NH>::Zero();
   } else {
     return x.derivatives().transpose();
   }
 }
 
-// One element's share of the generalized forces Q (applied: inertial, gravity) and, for an
-// AD point scalar, their derivatives: by the element's DOFs and rates (dq, dqd) and by the
+// Jacobian of a chain vector by the chain variables.
+template <int NH, typename C>
+Eigen::Matrix<double, 3, 3 * NH> ChainJacobian(const Vec3<C>& v) {
+  Eigen::Matrix<double, 3, 3 * NH> J;
+  for (int i = 0; i < 3; ++i) J.row(i) = ChainRow<NH>(v(i));
+  return J;
+}
+
+// One element's share of the generalized forces Q (applied: inertial, gravity) and, for a
+// Jacobian assembly, their derivatives: by the element's DOFs and rates (dq, dqd) and by the
 // chain variables (dg: beta, beta', beta''), for the flexible rows (Q) and the hinge rows (Qh);
 // and the mass rows (M_ff and the hinge rows' M_hf).
 template <int NH>
@@ -85,72 +74,93 @@ struct ElementTerms {
 // onto the flexible DOFs with S (inertial moment for the complemented S only) and onto each
 // hinge j as the moment about its axis n_j through o_j (the rigid-body rows of eq. (1) by
 // the hinge's partial velocities; always complete: those integrals do not depend on S).
-template <int NH, typename P, typename C>
+// With kJac, also the derivatives: the section loads' analytic Jacobians by the point's
+// S r_I, S r_I' and by the frame motion (CalcSectionLoadsAndJacobians), the latter chained
+// with the chain's derivatives (C: AD in the 3 NH chain variables), as are n_j and o_j.
+// The relative-acceleration loads -G6 S r_I'' enter the values only (the linearization is
+// about r_I'' = 0; M holds their coefficient).
+template <int NH, bool kJac, typename C>
 void AddMassPoint(const SectionPoint& p, double w, const Vector16d& qe, const Vector16d& qde,
                   const Vector16d& qdde, const ChainFrame<C>& ffr, bool complemented,
                   ElementTerms<NH>* t) {
-  constexpr int L = 12 + 3 * NH;
-  constexpr bool kAD = !std::is_same_v<P, double>;
+  constexpr int G = 3 * NH;
   const Vector6d r = p.S * qe, v = p.S * qde, acc = p.S * qdde;
-  Vec3<P> u_m, theta, du, wf;
-  for (int i = 0; i < 3; ++i) {
-    if constexpr (kAD) {
-      u_m(i) = P(p.X(i) + r(i), L, i);
-      theta(i) = P(r(3 + i), L, 3 + i);
-      du(i) = P(v(i), L, 6 + i);
-      wf(i) = P(v(3 + i), L, 9 + i);
-    } else {
-      u_m(i) = p.X(i) + r(i);
-      theta(i) = r(3 + i);
-      du(i) = v(i);
-      wf(i) = v(3 + i);
-    }
+  const Eigen::Vector3d u_m = p.X + r.head<3>(), theta = r.tail<3>(), du = v.head<3>(),
+                        wf = v.tail<3>();
+  const FrameMotion m{Values(ffr.a), Values(ffr.omega), Values(ffr.alpha), Values(ffr.g)};
+  SectionLoadsAndJacobians lj;
+  if constexpr (kJac) {
+    lj = CalcSectionLoadsAndJacobians(p, u_m, theta, du, wf, m);
+  } else {
+    lj.moments = RotateSectionMoments<double>(p, theta);
+    lj.loads = CalcSectionLoads<double>(p, lj.moments, u_m, du, wf,
+                                        FrameMotionT<double>{m.a, m.omega, m.alpha, m.g});
   }
-  const FrameMotionT<P> m{Lift3<P>(ffr.a), Lift3<P>(ffr.omega), Lift3<P>(ffr.alpha),
-                          Lift3<P>(ffr.g)};
-  const SectionLoads<P> sl = CalcSectionLoads<P>(p, u_m, theta, du, wf, m);
+  const SectionLoads<double>& sl = lj.loads;
   // the section's mass matrix, eq. (13)'s integrand
-  const Matrix6d G6 = SectionMass(p, RotateSectionMoments<double>(p, Vec3<double>(r.tail<3>())));
+  const Matrix6d G6 = SectionMass(p, lj.moments);
   const Vector6d rel = -G6 * acc;  // relative acceleration: (force, moment)
-  const Vec3<P> f = sl.force + rel.head<3>().cast<P>();
-  Vec3<P> mom = sl.moment_gravity + rel.tail<3>().cast<P>();
-  const Vec3<P> mom_flex = complemented ? Vec3<P>(mom + sl.moment_inertial) : mom;
+  const Eigen::Vector3d f = sl.force + rel.head<3>();
+  Eigen::Vector3d mom = sl.moment_gravity + rel.tail<3>();
+  const Eigen::Vector3d mom_flex = complemented ? Eigen::Vector3d(mom + sl.moment_inertial) : mom;
   mom += sl.moment_inertial;
 
   Vector6d lv;
-  Eigen::Matrix<double, 6, L> ld;
-  for (int i = 0; i < 3; ++i) {
-    lv(i) = Value(f(i));
-    lv(3 + i) = Value(mom_flex(i));
-    ld.row(i) = Row<L>(f(i));
-    ld.row(3 + i) = Row<L>(mom_flex(i));
-  }
+  lv << f, mom_flex;
   t->Q += w * (p.S.transpose() * lv);
-  // The mass and derivative rows with the Jacobians only (a double point scalar: the residual
-  // alone). Products of these small fixed sizes coefficient-wise (lazyProduct): the blocked
-  // general product costs several times the arithmetic here.
-  if constexpr (kAD) {
+  if constexpr (!kJac) {  // the residual alone
+    for (int j = 0; j < NH; ++j) {
+      const Eigen::Vector3d n = Values(ffr.n[j]), o = Values(ffr.o[j]);
+      t->Qh(j) += w * n.dot(mom + (u_m - o).cross(f));
+    }
+  } else {
+    // Rows (force, moment): the moment is the flexible rows' mom_flex, and the hinge rows'
+    // full mom; columns the point's state (S r_I, S r_I') and the frame motion (a, omega,
+    // alpha, g).
+    const SectionLoadDerivatives &ds = lj.d_state, &dm = lj.d_frame;
+    Eigen::Matrix<double, 6, 12> ld, lm;
+    ld << ds.topRows<3>(), ds.middleRows<3>(3);
+    lm << dm.topRows<3>(), dm.middleRows<3>(3);
+    if (complemented) {
+      ld.bottomRows<3>() += ds.bottomRows<3>();
+      lm.bottomRows<3>() += dm.bottomRows<3>();
+    }
+    // The mass and derivative rows. Products of these small fixed sizes coefficient-wise
+    // (lazyProduct): the blocked general product costs several times the arithmetic here.
     const Eigen::Matrix<double, 16, 6> St = w * p.S.transpose();
     t->M += St.lazyProduct(G6 * p.S);
-    t->dQ_dq += St.lazyProduct(ld.template leftCols<6>() * p.S);
-    t->dQ_dqd += St.lazyProduct(ld.template middleCols<6>(6) * p.S);
-    if constexpr (NH > 0) t->dQ_dg += St.lazyProduct(ld.template rightCols<3 * NH>());
-  }
-  if constexpr (NH > 0) {
-    for (int j = 0; j < NH; ++j) {
-      const Vec3<P> n = Lift3<P>(ffr.n[j]), o = Lift3<P>(ffr.o[j]);
-      const P h = n.dot(mom + (u_m - o).cross(f));
-      t->Qh(j) += w * Value(h);
-      if constexpr (kAD) {
+    t->dQ_dq += St.lazyProduct(ld.leftCols<6>() * p.S);
+    t->dQ_dqd += St.lazyProduct(ld.rightCols<6>() * p.S);
+    if constexpr (NH > 0) {
+      // d(a, omega, alpha, g)/d(chain variables)
+      Eigen::Matrix<double, 12, G> dframe;
+      dframe << ChainJacobian<NH>(ffr.a), ChainJacobian<NH>(ffr.omega),
+          ChainJacobian<NH>(ffr.alpha), ChainJacobian<NH>(ffr.g);
+      t->dQ_dg += St.lazyProduct(lm * dframe);
+      // The hinge rows: h_j = n_j . (mom + d_j x f), d_j = u_m - o_j.
+      const Eigen::Matrix<double, 3, 12> mom_s = ds.middleRows<3>(3) + ds.bottomRows<3>(),
+                                         mom_m = dm.middleRows<3>(3) + dm.bottomRows<3>();
+      const Eigen::Matrix<double, 3, 12> f_s = ds.topRows<3>(), f_m = dm.topRows<3>();
+      for (int j = 0; j < NH; ++j) {
+        const Eigen::Vector3d n = Values(ffr.n[j]), o = Values(ffr.o[j]);
+        const Eigen::Vector3d d = u_m - o, arm_f = mom + d.cross(f);
+        t->Qh(j) += w * n.dot(arm_f);
         // M_hf: the relative-acceleration loads have the moment -n^T [d~ I] G6 S r_I''.
-        const Eigen::Vector3d d = Values(u_m) - Values(o);
         Eigen::Matrix<double, 3, 6> arm;
         arm << Skew<double>(d), Eigen::Matrix3d::Identity();
-        t->Mh.row(j) += w * (Values(n).transpose() * arm * G6 * p.S);
-        const Eigen::Matrix<double, 1, L> dh = Row<L>(h);
-        t->dQh_dq.row(j) += w * (dh.template leftCols<6>() * p.S);
-        t->dQh_dqd.row(j) += w * (dh.template middleCols<6>(6) * p.S);
-        t->dQh_dg.row(j) += w * dh.template rightCols<3 * NH>();
+        t->Mh.row(j) += w * (n.transpose() * arm * G6 * p.S);
+        // n^T (dmom + d~ df) + n^T (du_m x f): n^T d~ = (n x d)^T, n^T (x~ f) = (f x n)^T x
+        const Eigen::RowVector3d nd = n.cross(d).transpose();
+        Eigen::Matrix<double, 1, 12> dh_s = n.transpose() * mom_s + nd * f_s;
+        dh_s.leftCols<3>() += f.cross(n).transpose();
+        const Eigen::Matrix<double, 1, 12> dh_m = n.transpose() * mom_m + nd * f_m;
+        // and through n_j and o_j: (mom + d x f)^T dn - n^T (do x f) = ... + (n x f)^T do
+        const Eigen::Matrix<double, 1, G> dh_g = dh_m * dframe +
+                                                 arm_f.transpose() * ChainJacobian<NH>(ffr.n[j]) +
+                                                 n.cross(f).transpose() * ChainJacobian<NH>(ffr.o[j]);
+        t->dQh_dq.row(j) += w * (dh_s.leftCols<6>() * p.S);
+        t->dQh_dqd.row(j) += w * (dh_s.rightCols<6>() * p.S);
+        t->dQh_dg.row(j) += w * dh_g;
       }
     }
   }
@@ -176,18 +186,9 @@ void ChainVariables(const Model& model, const Eigen::VectorXd& z, const Eigen::V
   }
 }
 
-// Gradient of a chain scalar in the 3 NH chain variables.
-template <int NH, typename C>
-Eigen::Matrix<double, 1, 3 * NH> ChainRow(const C& x) {
-  if constexpr (std::is_same_v<C, double>) {
-    return Eigen::Matrix<double, 1, 3 * NH>::Zero();
-  } else {
-    return x.derivatives().transpose();
-  }
-}
-
-// The whole blade: P and C are the point and chain scalars (double for the residual alone).
-template <int NH, typename P, typename C>
+// The whole blade: kJac for the Jacobians; C the chain scalar (double for the residual alone
+// or without hinges, else AD in the chain variables).
+template <int NH, bool kJac, typename C>
 Linearization Assemble(const Model& model, const Eigen::VectorXd& z, const Eigen::VectorXd& zd,
                        const Eigen::VectorXd& zdd, const BladeDrive& drive, Jacobians jac) {
   constexpr int G = 3 * NH;
@@ -253,9 +254,9 @@ Linearization Assemble(const Model& model, const Eigen::VectorXd& z, const Eigen
     }
     ElementTerms<NH> t;
     for (const SectionPoint& p : el.points)
-      AddMassPoint<NH, P, C>(p, p.weight, qe, qde, qdde, chain.ffr, complemented, &t);
+      AddMassPoint<NH, kJac, C>(p, p.weight, qe, qde, qdde, chain.ffr, complemented, &t);
     for (const SectionPoint& p : el.lumped)
-      AddMassPoint<NH, P, C>(p, 1.0, qe, qde, qdde, chain.ffr, complemented, &t);
+      AddMassPoint<NH, kJac, C>(p, 1.0, qe, qde, qdde, chain.ffr, complemented, &t);
     // Q holds the relative-acceleration loads -M r_I'' (and Qh their moments).
     r.segment<kElementDofs>(o) += fe - t.Q;
     f_int.segment<kElementDofs>(o) += fe;
@@ -376,9 +377,9 @@ Linearization Assemble(const Model& model, const Eigen::VectorXd& z, const Eigen
 template <int NH>
 Linearization AssembleFor(const Model& model, const Eigen::VectorXd& z, const Eigen::VectorXd& zd,
                           const Eigen::VectorXd& zdd, const BladeDrive& drive, Jacobians jac) {
-  if (jac == Jacobians::none) return Assemble<NH, double, double>(model, z, zd, zdd, drive, jac);
+  if (jac == Jacobians::none) return Assemble<NH, false, double>(model, z, zd, zdd, drive, jac);
   using C = std::conditional_t<NH == 0, double, AD<3 * NH>>;
-  return Assemble<NH, AD<12 + 3 * NH>, C>(model, z, zd, zdd, drive, jac);
+  return Assemble<NH, true, C>(model, z, zd, zdd, drive, jac);
 }
 
 }  // namespace rotorbeam::blade_assembly
