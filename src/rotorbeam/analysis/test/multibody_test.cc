@@ -25,8 +25,8 @@ struct MovingState {
   BladeDrive drive;
 };
 
-MovingState SomeMovingState() {
-  MovingState s{BuildModel(testing::ArticulatedBladeCase()), {}, {}, {}, {}};
+MovingState SomeMovingState(const Case& c = testing::ArticulatedBladeCase()) {
+  MovingState s{BuildModel(c), {}, {}, {}, {}};
   const int n = s.model.free_dofs();
   s.z = Wavy(n, 1e-3, 0.3);
   s.zd = Wavy(n, 2e-2, 1.1);
@@ -79,6 +79,40 @@ TEST(Multibody, JacobiansMatchCentralDifferencesWithHingesAndARigidBody) {
   EXPECT_GT(K.bottomRows(3).norm(), 0.0);
   EXPECT_GT(M.bottomRightCorner(3, 3).norm(), 0.0);
   EXPECT_GT(M.topRightCorner(nf, 3).norm(), 0.0);
+}
+
+// The other hinge counts (each its own instantiation of the assembly, blade_assembly_<NH>.cc):
+// the articulated blade's chain cut to its flap hinge, to flap and lag, and with a second flap
+// hinge outboard of the pitch hinge; tolerances as above.
+TEST(Multibody, JacobiansMatchCentralDifferencesWithOneTwoAndFourHinges) {
+  const Case full = testing::ArticulatedBladeCase();
+  const auto is_hinge = [](const RootStep& r) { return r.kind == RootStep::Kind::hinge; };
+  for (int count : {1, 2, 4}) {
+    Case c = full;
+    c.root.clear();
+    int hinges = 0;
+    for (const RootStep& r : full.root) {
+      if (is_hinge(r) && ++hinges > count) continue;
+      c.root.push_back(r);
+      if (count == 4 && is_hinge(r) && r.hinge == HingeAxis::pitch) {
+        c.root.push_back(testing::Offset(0.1, 0.0, 0.01));
+        c.root.push_back(testing::Hinge(HingeAxis::flap, 3.0e4, 50.0, 1.5));
+      }
+    }
+    const MovingState s = SomeMovingState(c);
+    ASSERT_EQ(s.model.hinge_count(), count);
+    const Linearization lin = EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::all);
+    const Eigen::VectorXd r0 =
+        EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::none).residual;
+    EXPECT_LT((lin.residual - r0).norm(), 1e-12 * r0.norm()) << count << " hinges";
+    const Eigen::MatrixXd K = lin.K, D = lin.D, M = lin.M;
+    EXPECT_LT((K - Differences(s, 0)).norm(), 1e-6 * K.norm()) << count << " hinges";
+    EXPECT_LT((D - Differences(s, 1)).norm(), 1e-9 * D.norm()) << count << " hinges";
+    EXPECT_LT((M - Differences(s, 2)).norm(), 1e-9 * M.norm()) << count << " hinges";
+    const int nf = s.model.flexible_dofs();
+    EXPECT_GT(K.bottomRows(count).norm(), 0.0);
+    EXPECT_GT(M.topRightCorner(nf, count).norm(), 0.0);
+  }
 }
 
 TEST(Multibody, MassMatrixWithHingesIsSymmetricPositiveDefinite) {
