@@ -143,8 +143,8 @@ void AddMassPoint(const SectionPoint& p, double w, const Vector16d& qe, const Ve
       const Eigen::Matrix<double, 3, 12> f_s = ds.topRows<3>(), f_m = dm.topRows<3>();
       for (int j = 0; j < NH; ++j) {
         const Eigen::Vector3d n = Values(ffr.n[j]), o = Values(ffr.o[j]);
-        const Eigen::Vector3d d = u_m - o, arm_f = mom + d.cross(f);
-        t->Qh(j) += w * n.dot(arm_f);
+        const Eigen::Vector3d d = u_m - o, mom_o = mom + d.cross(f);  // about o_j
+        t->Qh(j) += w * n.dot(mom_o);
         // M_hf: the relative-acceleration loads have the moment -n^T [d~ I] G6 S r_I''.
         Eigen::Matrix<double, 3, 6> arm;
         arm << Skew<double>(d), Eigen::Matrix3d::Identity();
@@ -155,9 +155,9 @@ void AddMassPoint(const SectionPoint& p, double w, const Vector16d& qe, const Ve
         dh_s.leftCols<3>() += f.cross(n).transpose();
         const Eigen::Matrix<double, 1, 12> dh_m = n.transpose() * mom_m + nd * f_m;
         // and through n_j and o_j: (mom + d x f)^T dn - n^T (do x f) = ... + (n x f)^T do
-        const Eigen::Matrix<double, 1, G> dh_g = dh_m * dframe +
-                                                 arm_f.transpose() * ChainJacobian<NH>(ffr.n[j]) +
-                                                 n.cross(f).transpose() * ChainJacobian<NH>(ffr.o[j]);
+        const Eigen::Matrix<double, 1, G> dh_g =
+            dh_m * dframe + mom_o.transpose() * ChainJacobian<NH>(ffr.n[j]) +
+            n.cross(f).transpose() * ChainJacobian<NH>(ffr.o[j]);
         t->dQh_dq.row(j) += w * (dh_s.leftCols<6>() * p.S);
         t->dQh_dqd.row(j) += w * (dh_s.rightCols<6>() * p.S);
         t->dQh_dg.row(j) += w * dh_g;
