@@ -4,23 +4,6 @@
 
 namespace rotorbeam {
 
-// (t - sin t)/t^3 as a function of t^2: the difference t - sin t cancels about log10(6/t^2)
-// digits (3 at t = 0.1, all at t = 1e-8), so below t = 0.1 its series, whose first neglected
-// term t^10/13! is below 2e-20 there.
-Eigen::Matrix3d SO3LeftJacobian(const Eigen::Vector3d& theta) {
-  const double t2 = theta.squaredNorm();
-  double a, b, c;
-  detail::RodriguesCoefficients(t2, &a, &b);  // b = (1 - cos t)/t^2
-  if (t2 < 1e-2) {
-    c = 1.0 / 6 - t2 / 120 * (1 - t2 / 42 * (1 - t2 / 72 * (1 - t2 / 110)));
-  } else {
-    const double t = std::sqrt(t2);
-    c = (t - std::sin(t)) / (t2 * t);
-  }
-  const Eigen::Matrix3d k = Skew<double>(theta);
-  return Eigen::Matrix3d::Identity() + b * k + c * (k * k);
-}
-
 // Notation: W = omega~, B = alpha~ + W W, K = B + 2 W omega_flex~, acc the reference point's
 // acceleration. The loads of CalcSectionLoads (eqs. 14, 15 with eqs. 5-7) read
 //   acc   = a + B u_m + 2 W du_m                                                   (1)

@@ -27,17 +27,12 @@ struct SectionLoadsAndJacobians {
 /// exact) at a section point and their exact first derivatives by (u_m, theta, du_m,
 /// omega_flex) and by the frame motion (a, omega, alpha, g). The loads are linear in u_m,
 /// du_m, omega_flex, a, alpha, g and quadratic in omega; theta enters through the rotated
-/// moments s1, U2, by the left Jacobian of the rotation (SO3LeftJacobian).
+/// moments s1, U2, by the left Jacobian of the rotation (SO3LeftJacobian, math/rotation.h).
 SectionLoadsAndJacobians CalcSectionLoadsAndJacobians(const SectionPoint& p,
                                                       const Eigen::Vector3d& u_m,
                                                       const Eigen::Vector3d& theta,
                                                       const Eigen::Vector3d& du_m,
                                                       const Eigen::Vector3d& omega_flex,
                                                       const FrameMotion& m);
-
-/// The left Jacobian of SO(3) at the rotation vector theta [rad]: a change dtheta turns
-/// R(theta) into R(theta + dtheta) = R(dphi) R(theta) with dphi = J_l dtheta, to first order;
-/// J_l = I + (1-cos t)/t^2 theta~ + (t - sin t)/t^3 theta~^2 (series for small t).
-Eigen::Matrix3d SO3LeftJacobian(const Eigen::Vector3d& theta);
 
 }  // namespace rotorbeam

@@ -67,6 +67,26 @@ Mat3<T> RotationFromVector(const Vec3<T>& theta) {
   return Mat3<T>::Identity() + a * k + b * (k * k);
 }
 
+/// The left Jacobian of SO(3) at the rotation vector theta [rad]: a change dtheta turns
+/// R(theta) into R(theta + dtheta) = R(dphi) R(theta) with dphi = J_l dtheta, to first order;
+/// J_l = I + (1-cos t)/t^2 theta~ + (t - sin t)/t^3 theta~^2. (t - sin t)/t^3 as a function
+/// of t^2: the difference t - sin t cancels about log10(6/t^2) digits (3 at t = 0.1, all at
+/// t = 1e-8), so below t = 0.1 its series, whose first neglected term t^10/13! is below
+/// 2e-20 there.
+inline Eigen::Matrix3d SO3LeftJacobian(const Eigen::Vector3d& theta) {
+  const double t2 = theta.squaredNorm();
+  double a, b, c;
+  detail::RodriguesCoefficients(t2, &a, &b);  // b = (1 - cos t)/t^2
+  if (t2 < 1e-2) {
+    c = 1.0 / 6 - t2 / 120 * (1 - t2 / 42 * (1 - t2 / 72 * (1 - t2 / 110)));
+  } else {
+    const double t = std::sqrt(t2);
+    c = (t - std::sin(t)) / (t2 * t);
+  }
+  const Eigen::Matrix3d k = Skew<double>(theta);
+  return Eigen::Matrix3d::Identity() + b * k + c * (k * k);
+}
+
 /// Rotation vector of a rotation matrix whose angle is below 90 degrees (the deformational
 /// rotations of an element): theta = asin(s)/s * vee(skew part), s = |vee|.
 template <typename T>

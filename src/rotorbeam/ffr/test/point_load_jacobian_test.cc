@@ -145,23 +145,5 @@ TEST(SectionLoadJacobian, MatchesCentralDifferences) {
   }
 }
 
-// J_l against its definition: R(theta + h e_k) R(theta)^T = I + h (J_l e_k)~ + O(h^2), by
-// central differences (error h^2 and eps / h: 1e-10 at h = 1e-5; tolerance 1e-9).
-TEST(SO3LeftJacobian, MatchesCentralDifferencesOfTheRotation) {
-  for (const Eigen::Vector3d& theta : Rotations()) {
-    const Eigen::Matrix3d J = SO3LeftJacobian(theta);
-    const Eigen::Matrix3d Rt = RotationFromVector<double>(theta).transpose();
-    const double h = 1e-5;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k);
-      const Eigen::Matrix3d dR = (RotationFromVector<double>(Eigen::Vector3d(theta + e)) -
-                                  RotationFromVector<double>(Eigen::Vector3d(theta - e))) *
-                                 Rt / (2 * h);
-      const Eigen::Vector3d dphi(dR(2, 1), dR(0, 2), dR(1, 0));
-      EXPECT_LT((J.col(k) - dphi).norm(), 1e-9) << "|theta| = " << theta.norm() << ", k = " << k;
-    }
-  }
-}
-
 }  // namespace
 }  // namespace rotorbeam

@@ -42,5 +42,28 @@ TEST(Rotation, AxisRotationsAreRightHanded) {
   EXPECT_LT((RotZ(M_PI / 2) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), kTol);
 }
 
+// J_l against its definition: R(theta + h e_k) R(theta)^T = I + h (J_l e_k)~ + O(h^2), by
+// central differences (error h^2 and eps / h: 1e-10 at h = 1e-5; tolerance 1e-9).
+TEST(SO3LeftJacobian, MatchesCentralDifferencesOfTheRotation) {
+  // a large rotation, both sides of the series switch at 0.1 rad, and a tiny one (the series
+  // of the Rodrigues coefficients too)
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.06, -0.05, 0.0663).normalized();
+  for (const Eigen::Vector3d& theta :
+       {Eigen::Vector3d(0.6, -0.8, 0.5), Eigen::Vector3d(0.0999 * axis),
+        Eigen::Vector3d(0.1001 * axis), Eigen::Vector3d(3e-5, -5e-5, 2e-5)}) {
+    const Eigen::Matrix3d J = SO3LeftJacobian(theta);
+    const Eigen::Matrix3d Rt = RotationFromVector<double>(theta).transpose();
+    const double h = 1e-5;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k);
+      const Eigen::Matrix3d dR = (RotationFromVector<double>(Eigen::Vector3d(theta + e)) -
+                                  RotationFromVector<double>(Eigen::Vector3d(theta - e))) *
+                                 Rt / (2 * h);
+      const Eigen::Vector3d dphi(dR(2, 1), dR(0, 2), dR(1, 0));
+      EXPECT_LT((J.col(k) - dphi).norm(), 1e-9) << "|theta| = " << theta.norm() << ", k = " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rotorbeam
