@@ -105,8 +105,11 @@ void AddMassPoint(const SectionPoint& p, double w, const Vector16d& qe, const Ve
   const Eigen::Vector3d mom_flex = complemented ? Eigen::Vector3d(mom + sl.moment_inertial) : mom;
   mom += sl.moment_inertial;
 
+  // Fixed-size halves: a comma initializer's runtime-sized blocks draw a false
+  // -Warray-bounds from GCC 12 where AVX is on (ROTORBEAM_NATIVE).
   Vector6d lv;
-  lv << f, mom_flex;
+  lv.head<3>() = f;
+  lv.tail<3>() = mom_flex;
   t->Q += w * (p.S.transpose() * lv);
   if constexpr (!kJac) {  // the residual alone
     for (int j = 0; j < NH; ++j) {

@@ -210,11 +210,15 @@ ModalBlade BuildBlade(const Model& model, int blade, const Eigen::VectorXd& z_eq
   }
 
   // Tip and hinges: linear in z.
+  // (fixed-size blocks: a comma initializer's draw a false -Warray-bounds from GCC 12 with AVX)
   mb.tip_0.resize(4);
-  mb.tip_0 << TipDisplacement(model, z_eq), TipElasticTwist(model, z_eq);
+  mb.tip_0.head<3>() = TipDisplacement(model, z_eq);
+  mb.tip_0(3) = TipElasticTwist(model, z_eq);
   mb.Tip.resize(4, N);
-  for (int j = 0; j < N; ++j)
-    mb.Tip.col(j) << TipDisplacement(model, Phi.col(j)), TipElasticTwist(model, Phi.col(j));
+  for (int j = 0; j < N; ++j) {
+    mb.Tip.col(j).head<3>() = TipDisplacement(model, Phi.col(j));
+    mb.Tip(3, j) = TipElasticTwist(model, Phi.col(j));
+  }
   mb.hinges_0 = z_eq.tail(nh);
   mb.Hinges = Phi.bottomRows(nh);
   return mb;
