@@ -233,10 +233,11 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
   const Eigen::Index n = model.free_dofs();
   // Each oscillatory mode is a conjugate pair: ask for both, and some margin.
   const Eigen::Index nev = std::min<Eigen::Index>(2 * n - 2, 2 * count + 2);
-  // Subspace: 2.5 nev is the cheapest over 10 to 320 elements of the general test blade
-  // (bench BM_Modes: 3 nev costs up to 2x in orthogonalization ~ ncv^2 n and the Schur form
-  // ~ ncv^3, 2 nev up to 2.5x in restarts); a failure enlarges it.
-  const Eigen::Index ncv = std::min<Eigen::Index>(2 * n, std::max<Eigen::Index>(5 * nev / 2, 20));
+  // Subspace: 2 nev + 5 converges in one pass or two for the example cases and the
+  // benchmark's sweep (2.5 nev, the earlier choice, costs 10% more there: orthogonalization
+  // ~ ncv^2 n, the Schur form ~ ncv^3); one that does not converge within a few restarts is
+  // enlarged rather than iterated (restarts of a too small subspace can stall).
+  const Eigen::Index ncv = std::min<Eigen::Index>(2 * n, std::max<Eigen::Index>(2 * nev + 5, 20));
   StateSpaceShiftInvert op(lin.K, lin.D, lin.M, model.hinge_count());
   // A small negative shift keeps P(sigma) regular for zero-frequency (rigid) modes.
   const double sigma = -1e-2;
@@ -245,19 +246,24 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
   bool converged = false;
   // Arnoldi with a growing subspace; a small system that still fails (tightly clustered
   // or huge spread of eigenvalues) is solved densely, which is cheap at that size.
-  for (Eigen::Index ncv_try = ncv; !converged; ncv_try = std::min<Eigen::Index>(2 * n, 2 * ncv_try)) {
+  const auto enlarge = [&](Eigen::Index m) {  // by nev / 2 twice, then doubled
+    return std::min<Eigen::Index>(2 * n, m < ncv + nev ? m + std::max<Eigen::Index>(8, nev / 2)
+                                                       : 2 * m);
+  };
+  for (Eigen::Index ncv_try = ncv; !converged; ncv_try = enlarge(ncv_try)) {
     Spectra::GenEigsRealShiftSolver<StateSpaceShiftInvert> eigs(op, nev, ncv_try, sigma);
     if (!op.ok()) {
       res.message = "modes: the shifted stiffness matrix is singular";
       return res;
     }
     eigs.init();
-    // Few restarts: a subspace too small to converge is better enlarged than iterated.
-    // Spectra throws where its Schur form of the projected matrix fails (exactly repeated
-    // eigenvalues, free hinges at rest): enlarged too.
+    // Four restarts at most, to a residual of 1e-9 |theta| (at 1e-10 the restarts stalled on
+    // the benchmark's sweep with subspaces of 45 to 49). Spectra throws where its Schur form
+    // of the projected matrix fails (exactly repeated eigenvalues, free hinges at rest):
+    // enlarged too.
     bool computed = true;
     try {
-      eigs.compute(Spectra::SortRule::LargestMagn, 300, 1e-10);
+      eigs.compute(Spectra::SortRule::LargestMagn, 4, 1e-9);
     } catch (const std::runtime_error&) {
       computed = false;
     }
