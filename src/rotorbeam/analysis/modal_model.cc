@@ -210,7 +210,7 @@ ModalBlade BuildBlade(const Model& model, int blade, const Eigen::VectorXd& z_eq
   }
 
   // Tip and hinges: linear in z.
-  // (fixed-size blocks: a comma initializer's draw a false -Warray-bounds from GCC 12 with AVX)
+  // (fixed-size blocks: comma initializers draw a false -Warray-bounds from GCC 12 with AVX)
   mb.tip_0.resize(4);
   mb.tip_0.head<3>() = TipDisplacement(model, z_eq);
   mb.tip_0(3) = TipElasticTwist(model, z_eq);
