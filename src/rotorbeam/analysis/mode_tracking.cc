@@ -8,34 +8,22 @@
 
 namespace rotorbeam {
 
-namespace {
-
-// The shapes as columns, and M times them.
-struct WeightedShapes {
-  Eigen::MatrixXcd x, Mx;
-};
-
-WeightedShapes Weigh(const std::vector<Eigen::VectorXcd>& shapes,
-                     const Eigen::SparseMatrix<double>& M) {
-  WeightedShapes w;
-  w.x.resize(M.rows(), static_cast<Eigen::Index>(shapes.size()));
-  for (size_t j = 0; j < shapes.size(); ++j) w.x.col(j) = shapes[j];
-  w.Mx = RealSparseTimes(M, w.x);
-  return w;
-}
-
-}  // namespace
-
 Eigen::MatrixXd ModalAssurance(const std::vector<Eigen::VectorXcd>& a,
                                const std::vector<Eigen::VectorXcd>& b,
                                const Eigen::SparseMatrix<double>& M) {
-  const WeightedShapes wa = Weigh(a, M), wb = Weigh(b, M);
-  const Eigen::MatrixXcd ab = wa.x.adjoint() * wb.Mx;
-  const Eigen::VectorXd aa = wa.x.conjugate().cwiseProduct(wa.Mx).colwise().sum().cwiseAbs();
-  const Eigen::VectorXd bb = wb.x.conjugate().cwiseProduct(wb.Mx).colwise().sum().cwiseAbs();
-  Eigen::MatrixXd mac = Eigen::MatrixXd::Zero(ab.rows(), ab.cols());
-  for (Eigen::Index i = 0; i < ab.rows(); ++i)
-    for (Eigen::Index j = 0; j < ab.cols(); ++j)
+  // Both sets as the columns of one matrix, weighed by M in one product.
+  const Eigen::Index na = static_cast<Eigen::Index>(a.size());
+  const Eigen::Index nb = static_cast<Eigen::Index>(b.size());
+  Eigen::MatrixXcd x(M.rows(), na + nb);
+  for (Eigen::Index j = 0; j < na; ++j) x.col(j) = a[j];
+  for (Eigen::Index j = 0; j < nb; ++j) x.col(na + j) = b[j];
+  const Eigen::MatrixXcd Mx = RealSparseTimes(M, x);
+  const Eigen::MatrixXcd ab = x.leftCols(na).adjoint() * Mx.rightCols(nb);
+  const Eigen::VectorXd xx = x.conjugate().cwiseProduct(Mx).colwise().sum().cwiseAbs();
+  const auto aa = xx.head(na), bb = xx.tail(nb);
+  Eigen::MatrixXd mac = Eigen::MatrixXd::Zero(na, nb);
+  for (Eigen::Index i = 0; i < na; ++i)
+    for (Eigen::Index j = 0; j < nb; ++j)
       if (aa(i) > 0 && bb(j) > 0) mac(i, j) = std::norm(ab(i, j)) / (aa(i) * bb(j));
   return mac;
 }
