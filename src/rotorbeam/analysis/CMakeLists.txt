@@ -6,7 +6,11 @@ add_library(rotorbeam_analysis blade_assembly_4.cc blade_assembly_3.cc blade_ass
   equilibrium_summary.cc simulation.cc mode_tracking.cc numerical_health.cc)
 target_include_directories(rotorbeam_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # LAPACK's banded LU (dgbtrf, dgbtrs) through its C interface, LAPACKE (Debian liblapacke-dev).
+# Linked by the generic name liblapack.so.3, so that the implementation is the one Debian's
+# alternatives select at run time (the reference LAPACK, OpenBLAS, BLIS...), not the one
+# found first at build time.
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)
+set(BLA_VENDOR Generic)
 find_package(LAPACK REQUIRED)
 target_link_libraries(rotorbeam_analysis PUBLIC rotorbeam_mbs PRIVATE fmt::fmt Spectra::Spectra
                       ${LAPACKE_LIBRARY} LAPACK::LAPACK)
@@ -19,9 +23,23 @@ endif()
 
 rotorbeam_test(analysis_test SOURCES test/blade_system_test.cc test/multibody_test.cc
                test/modal_model_test.cc test/bordered_band_lu_test.cc
-               LIBS rotorbeam_analysis)
-target_include_directories(analysis_test PRIVATE ${PROJECT_SOURCE_DIR}/validation)
+               LIBS rotorbeam_analysis INCLUDES ${PROJECT_SOURCE_DIR}/validation)
 
-# Numerical health checks (issue 7); reads the example cases, so it links the case reader.
-rotorbeam_test(health_test SOURCES test/numerical_health_test.cc LIBS rotorbeam_io)
-target_include_directories(health_test PRIVATE ${PROJECT_SOURCE_DIR}/validation)
+# Numerical health checks; they read the example cases, so they link the case reader.
+rotorbeam_test(health_test SOURCES test/numerical_health_test.cc LIBS rotorbeam_io
+               INCLUDES ${PROJECT_SOURCE_DIR}/validation)
+
+# The banded LU's tests once more under each LAPACK implementation this machine has (Debian's
+# alternatives directories, put first on the library path): the results must not depend on
+# it. `LapackIsTheOneNamed` checks that the library loaded is the one named.
+if(ROTORBEAM_TESTS)
+  set(lib_dir /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+  foreach(impl lapack openblas-pthread openblas-openmp openblas-serial blis-pthread)
+    if(EXISTS ${lib_dir}/${impl}/liblapack.so.3)
+      add_test(NAME lapack_${impl}
+               COMMAND analysis_test --gtest_filter=BorderedBandLU.*)
+      set_tests_properties(lapack_${impl} PROPERTIES ENVIRONMENT
+        "LD_LIBRARY_PATH=${lib_dir}/${impl}:${lib_dir}/blas;ROTORBEAM_EXPECT_LAPACK=${lib_dir}/${impl}/;ROTORBEAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    endif()
+  endforeach()
+endif()

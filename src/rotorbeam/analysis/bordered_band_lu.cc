@@ -6,19 +6,48 @@
 namespace rotorbeam {
 
 bool BorderedBandLU::Factorize(const Eigen::SparseMatrix<double>& P, int border) {
+  P_ = P;
+  norm_P_ = 0;
+  for (int r = 0; r < P_.outerSize(); ++r) {
+    double sum = 0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(P_, r); it; ++it)
+      sum += std::abs(it.value());
+    norm_P_ = std::max(norm_P_, sum);
+  }
+  refinements_ = 0;
   banded_ = FactorizeBanded(P, border);
-  if (banded_) return true;
-  general_.compute(P);
+  return banded_ || FactorizeGeneral();
+}
+
+bool BorderedBandLU::FactorizeGeneral() const {
+  banded_ = false;
+  general_.compute(Eigen::SparseMatrix<double>(P_));
   return general_.info() == Eigen::Success;
 }
 
 void BorderedBandLU::SolveInPlace(Eigen::Ref<Eigen::VectorXd> b) const {
-  if (banded_) {
-    SolveBanded(b);
-  } else {
+  if (!banded_) {
     const Eigen::VectorXd rhs = b;
     b = general_.solve(rhs);
+    return;
   }
+  // The banded solve, refined until its backward error is at most kBackwardError (header).
+  const Eigen::VectorXd rhs = b;
+  const double norm_b = rhs.lpNorm<Eigen::Infinity>();
+  SolveBanded(b);
+  for (int step = 0;; ++step) {
+    Eigen::VectorXd r = rhs;
+    r.noalias() -= P_ * b;
+    if (r.lpNorm<Eigen::Infinity>() <=
+        kBackwardError * (norm_P_ * b.lpNorm<Eigen::Infinity>() + norm_b))
+      return;
+    if (step == kMaxRefinements) break;
+    SolveBanded(r);
+    b += r;
+    ++refinements_;
+  }
+  // Still inaccurate: A is too near singular beside its border for the elimination.
+  if (FactorizeGeneral()) b = general_.solve(rhs);
 }
 
 bool BorderedBandLU::FactorizeBanded(const Eigen::SparseMatrix<double>& P, int border) {
@@ -52,21 +81,13 @@ bool BorderedBandLU::FactorizeBanded(const Eigen::SparseMatrix<double>& P, int b
   if (nb_ > 0 && LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, nb_, nb_, kl_, ku_, band_.data(), ld,
                                      pivots_.data()) != 0)
     return false;
-  A_inv_B_ = B;
-  if (nb_ > 0 && border > 0 &&
-      LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', nb_, kl_, ku_, border, band_.data(), ld,
-                          pivots_.data(), A_inv_B_.data(), nb_) != 0)
-    return false;
   if (border == 0) return true;
+  A_inv_B_ = B;
+  if (nb_ > 0 && LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', nb_, kl_, ku_, border, band_.data(),
+                                     ld, pivots_.data(), A_inv_B_.data(), nb_) != 0)
+    return false;
   S_.compute(E - C_ * A_inv_B_);
-  if (!S_.isInvertible()) return false;
-  // The border's elimination is stable where A is well conditioned, not wherever P is: check
-  // the backward error on one right-hand side (a blade's A, the beam clamped at the hinges,
-  // passes by orders of magnitude; an A near singular beside its border does not).
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n_, 1, 2);
-  Eigen::VectorXd x = b;
-  SolveBanded(x);
-  return (P * x - b).norm() <= 1e-12 * P.norm() * x.norm();
+  return S_.isInvertible();
 }
 
 void BorderedBandLU::SolveBanded(Eigen::Ref<Eigen::VectorXd> b) const {
