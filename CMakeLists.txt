@@ -8,13 +8,19 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# The Python package and the benchmarks are left out of the sanitizer and fuzzing builds (an
+# instrumented extension cannot load into the uninstrumented interpreter; benchmarks are not
+# run there), and all three out of a build of the tool alone (ROTORBEAM_TESTS, testing.cmake).
+option(ROTORBEAM_PYTHON_PACKAGE "build the Python package (pybind11)" ON)
+option(ROTORBEAM_BENCHMARKS "build the Google Benchmark programs" ON)
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(native_arch)
 include(warnings)
 include(sanitizers)
 include(fuzzing)
-include(dependencies)
 include(testing)
+include(dependencies)
 enable_testing()
 
 # Library modules, one-way dependencies: math -> section -> beam -> ffr -> mbs -> analysis -> io
@@ -26,17 +32,15 @@ add_subdirectory(src/rotorbeam/mbs)
 add_subdirectory(src/rotorbeam/analysis)
 add_subdirectory(src/rotorbeam/io)
 add_subdirectory(app)
-# The Python package and the benchmarks are left out of the sanitizer and fuzzing builds (an
-# instrumented extension cannot load into the uninstrumented interpreter; benchmarks are not
-# run there).
-option(ROTORBEAM_PYTHON_PACKAGE "build the Python package (pybind11)" ON)
-option(ROTORBEAM_BENCHMARKS "build the Google Benchmark programs" ON)
 if(ROTORBEAM_PYTHON_PACKAGE)
   add_subdirectory(python)
 endif()
 add_subdirectory(validation)
 if(ROTORBEAM_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(NOT ROTORBEAM_TESTS)
+  return()
 endif()
 add_subdirectory(fuzz)
 

@@ -64,6 +64,9 @@ install(TARGETS rotorbeam_python_core LIBRARY DESTINATION ${ROTORBEAM_PYTHON_INS
 install(FILES ${ROTORBEAM_PY_SOURCES} DESTINATION ${ROTORBEAM_PYTHON_INSTALL_DIR}/rotorbeam
         COMPONENT python)
 
+if(NOT ROTORBEAM_TESTS)
+  return()
+endif()
 # Tests: pytest on the build-tree package, against the built command line.
 set(ROTORBEAM_PYTEST_ENV
   "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}"

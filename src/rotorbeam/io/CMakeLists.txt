@@ -15,13 +15,14 @@ target_compile_definitions(rotorbeam_io PRIVATE ROTORBEAM_VERSION="${PROJECT_VER
 rotorbeam_warnings(rotorbeam_io)
 
 rotorbeam_test(io_test SOURCES test/case_reader_test.cc test/section_csv_test.cc
-               test/provenance_test.cc LIBS rotorbeam_io)
-target_compile_definitions(io_test PRIVATE ROTORBEAM_TEST_VERSION="${PROJECT_VERSION}")
+               test/provenance_test.cc LIBS rotorbeam_io
+               DEFINITIONS ROTORBEAM_TEST_VERSION="${PROJECT_VERSION}")
 
-# BModes import (issue 6): the library against BModes' own results and the published
+# BModes import: the library against BModes' own results and the published
 # rotating-cantilever table, and the command's exit codes.
 rotorbeam_test(bmodes_import_test SOURCES test/bmodes_import_test.cc
-               LIBS rotorbeam_io rotorbeam_analysis)
-target_include_directories(bmodes_import_test PRIVATE ${PROJECT_SOURCE_DIR}/validation)
-add_test(NAME bmodes_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/bmodes_cli_test.sh
-                                 $<TARGET_FILE:rotorbeam> ${CMAKE_CURRENT_SOURCE_DIR}/test)
+               LIBS rotorbeam_io rotorbeam_analysis INCLUDES ${PROJECT_SOURCE_DIR}/validation)
+if(ROTORBEAM_TESTS)
+  add_test(NAME bmodes_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/bmodes_cli_test.sh
+                                   $<TARGET_FILE:rotorbeam> ${CMAKE_CURRENT_SOURCE_DIR}/test)
+endif()
