@@ -42,6 +42,9 @@ Record Integrate(const Model& m, const SimulationOptions& o, SimulationResult* r
 // floating-frame model (no geometric stiffness) diverges because the final speed is above the
 // beam's first bending frequency at rest.
 TEST(Simulation, SpinUpStaysBoundedWithGeometricStiffnessAndDivergesWithout) {
+  // The longest simulation test (40 s under the sanitizers), on the same code as the others:
+  // left to the Release pass.
+  if (testing::kSanitized) GTEST_SKIP() << "20 s of spin-up: run in the Release pass only";
   Case c = ReadCaseFile(SourceDir() + "/cases/spin_up.yaml");
   SimulationOptions o;
   o.from_equilibrium = false;
@@ -130,7 +133,9 @@ TEST(Simulation, JacobiIntegralIsConservedOverAThousandPeriodsInRotation) {
   // loads of the offset section masses, rotated exactly by T(r_I) but projected with the
   // linear S_rot, have a tangent that is not exactly symmetric, which the eigen-analysis
   // shows as a damping ratio of order 1e-7..1e-6 in undamped cases. Over 1000 periods that is
-  // an energy change of about 4 pi 1000 |zeta|, under 1 %.
+  // an energy change of about 4 pi 1000 |zeta|, under 1 %. The sanitized pass's 50 periods
+  // would not show it: there the bounded oscillation of the energy is larger than the drift.
+  if (testing::kSanitized) GTEST_SKIP() << "needs 1000 periods: run in the Release pass only";
   const EnergyRun e = FreeVibration(40.0, 40.0, true);
   EXPECT_GT(e.vibration, 0.0);
   EXPECT_LT(std::abs(e.damping_ratio), 1e-6);

@@ -97,7 +97,10 @@ def test_ctrl_c_stops_a_campbell_sweep_after_the_current_speed(cli, tiny, tmp_pa
     count = 20000  # far more than run before the interrupt
     out = tmp_path / "cb.json"
     # stderr on a terminal, so that the sweep reports its progress: interrupt after 5 speeds
-    master, slave = pty.openpty()
+    try:
+        master, slave = pty.openpty()
+    except OSError as e:  # no pseudo-terminals here (e.g. a chroot without /dev/pts)
+        pytest.skip(f"needs a pseudo-terminal, and none can be opened: {e}")
     proc = subprocess.Popen([cli.binary, "campbell", str(tiny), "--omega-range",
                              f"0:{OMEGA}:{count}", "--modes", "3", "--json", str(out)],
                             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=slave)
