@@ -1,28 +1,35 @@
 #!/usr/bin/env bash
 # The two commands of the README:
-#   ./dev.sh demo   install what is missing, build, run `rotorbeam demo`
-#   ./dev.sh test   install what is missing, then what CI runs (.ci/run), in turn:
-#                   1. the Release build in build/ and every test (CTest);
+#   ./dev.sh demo   install what the tool needs, build the library and the `rotorbeam`
+#                   executable alone (no tests) in build/, run `rotorbeam demo`
+#   ./dev.sh test   install what the tests need too, then what CI runs (.ci/run), in turn:
+#                   1. the Release build in build/ (tests, benchmarks and the Python package
+#                      included) and every test (CTest);
 #                   2. every test again, built with clang, AddressSanitizer and
-#                      UndefinedBehaviorSanitizer in build-asan/;
+#                      UndefinedBehaviorSanitizer and without -march=native, in build-asan/;
 #                   3. the case reader's libFuzzer target, built in the same build-asan/,
 #                      for FUZZ_SECONDS (default 60) seconds (fuzz/README.md).
+#                   A stage that fails is named, with the stages not run after it.
 # and for development:
-#   ./dev.sh build            install what is missing, build build/
+#   ./dev.sh build            install what is missing, build build/ whole
 #   ./dev.sh fuzz [SECONDS]   step 3 alone, for SECONDS (default 60), corpus kept in build-asan/fuzz-run/
 set -euo pipefail
 cd "$(dirname "$0")"
 BUILD=${BUILD:-build}
 JOBS=${JOBS:-$(nproc)}
 
-packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
-          libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libspectra-dev
-          python3 python3-matplotlib python3-numpy python3-dev pybind11-dev python3-pytest
-          libssl-dev liblapacke-dev clang libclang-rt-14-dev ninja-build lld)
+# What the tool needs to build and draw its pictures, and what the tests need besides. Both
+# LAPACK implementations a Debian machine may select are installed for the tests (the
+# reference LAPACK and OpenBLAS), so that the banded LU's tests run under each.
+tool_packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
+               libcli11-dev libfmt-dev libspectra-dev python3 python3-matplotlib python3-numpy
+               libssl-dev liblapacke-dev ninja-build)
+test_packages=(libgtest-dev libgmock-dev libbenchmark-dev python3-dev pybind11-dev python3-pytest
+               clang libclang-rt-14-dev lld liblapack3 libopenblas0-pthread)
 
 install_missing() {
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ ${#missing[@]} -gt 0 ]; then
@@ -41,9 +48,22 @@ generator() {
   [ -f "$1/CMakeCache.txt" ] || echo "-GNinja"
 }
 
+# The whole build: library, executable, tests, benchmarks, Python package.
 build() {
-  cmake -S . -B "$BUILD" $(generator "$BUILD") -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-}
+  cmake -S . -B "$BUILD" $(generator "$BUILD") -DCMAKE_BUILD_TYPE=Release \
+        -DROTORBEAM_TESTS=ON -DROTORBEAM_BENCHMARKS=ON -DROTORBEAM_PYTHON_PACKAGE=ON ${CMAKE_ARGS:-}
   cmake --build "$BUILD" -j "$JOBS"
+}
+
+# The executable alone (a build directory configured before keeps its options).
+build_tool() {
+  if [ -f "$BUILD/CMakeCache.txt" ]; then
+    cmake -S . -B "$BUILD" ${CMAKE_ARGS:-}
+  else
+    cmake -S . -B "$BUILD" -GNinja -DCMAKE_BUILD_TYPE=Release -DROTORBEAM_TESTS=OFF \
+          -DROTORBEAM_BENCHMARKS=OFF -DROTORBEAM_PYTHON_PACKAGE=OFF ${CMAKE_ARGS:-}
+  fi
+  cmake --build "$BUILD" -j "$JOBS" --target rotorbeam
 }
 
 # Sanitizer runs stop at the first report, leaks included, with a stack trace.
@@ -57,26 +77,24 @@ configure_sanitized() {
   CXX=clang++ cmake -S . -B build-asan $(generator build-asan) -DCMAKE_BUILD_TYPE=Debug \
         "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -gline-tables-only" -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld \
         -DROTORBEAM_SANITIZE=ON -DROTORBEAM_FUZZ=ON -DROTORBEAM_PYTHON_PACKAGE=OFF \
-        -DROTORBEAM_BENCHMARKS=OFF
+        -DROTORBEAM_BENCHMARKS=OFF -DROTORBEAM_TESTS=ON -DROTORBEAM_NATIVE=OFF
 }
 
 # clang, which compiles the automatic differentiation under the sanitizers about 2.5 times
 # faster than GCC (GCC has the Release build); -O1: -O0 makes the nested automatic
 # differentiation too slow, higher levels can hide errors and blur the stacks;
 # -gline-tables-only: file and line in the stacks, without full debug info (faster to
-# compile and link). Debug keeps Eigen's and our assertions.
+# compile and link). Debug keeps Eigen's and our assertions. Without -march=native, so that
+# the two passes run the tests on code for the machine's processor (FMA, AVX2) and on
+# portable x86-64 code (SSE2, no FMA): the results must agree to round-off on both.
 test_sanitized() {
   configure_sanitized
   cmake --build build-asan -j "$JOBS"
-  # Every test runs here too but two. Under the sanitizers a time step costs 50 to 100 times
-  # its Release time, so the long simulation tests take a shorter record or a coarser mesh
-  # here, with the same assertions (validation/support/sanitized.h); the Release pass runs
-  # them in full. Left to the Release pass: the spin-up (the longest, 40 s here, the same code
-  # as the others), and the Jacobi integral in rotation, whose bound is the drift the
-  # formulation's ~1e-7 damping makes over 1000 periods; over the 50 the sanitized record
-  # has, the bounded oscillation of the energy is larger than that.
-  ctest --test-dir build-asan --output-on-failure -j "$JOBS" \
-        -E 'Simulation\.(SpinUpStaysBounded|JacobiIntegralIsConservedOverAThousandPeriodsInRotation)'
+  # Every test runs here too. Under the sanitizers a time step costs 50 to 100 times its
+  # Release time, so the long simulation tests take a shorter record or a coarser mesh here,
+  # with the same assertions (validation/support/sanitized.h), and two skip themselves (CTest
+  # counts them as skipped); the Release pass runs them in full.
+  ctest --test-dir build-asan --output-on-failure -j "$JOBS"
 }
 
 # Seeds: fuzz/seed, fuzz/regression, the example cases and the bad-input files; what the
@@ -100,16 +118,48 @@ fuzz() {
   grep -E '^Done|stat::number_of_executed_units|stat::peak_rss_mb' build-asan/fuzz-run/fuzz.log
 }
 
+# run_stages NAME:FUNCTION...: each in turn; at the first failure, which one failed and which
+# were therefore not run.
+run_stages() {
+  local stages=("$@") i
+  for ((i = 0; i < ${#stages[@]}; ++i)); do
+    local name=${stages[i]%%:*} fn=${stages[i]#*:}
+    echo "=== dev.sh: $name"
+    # In a subshell with -e of its own: in a tested context (`if ! fn`) bash would ignore -e
+    # inside the function, and a failed configure could be followed by a stale build.
+    set +e
+    (set -e; $fn)
+    local status=$?
+    set -e
+    if [ $status -ne 0 ]; then
+      echo "=== dev.sh: FAILED: $name (exit status $status)" >&2
+      [ $((i + 1)) -lt ${#stages[@]} ] &&
+        echo "=== dev.sh: not run therefore: $(stage_names "${stages[@]:i+1}")" >&2
+      return 1
+    fi
+  done
+  echo "=== dev.sh: passed: $(stage_names "${stages[@]}")"
+}
+
+# The names of NAME:FUNCTION stages, comma-separated.
+stage_names() {
+  local names=() s
+  for s in "$@"; do names+=("${s%%:*}"); done
+  local IFS=,
+  echo "${names[*]}" | sed 's/,/, /g'
+}
+
+install_tool() { install_missing "${tool_packages[@]}"; }
+install_all() { install_missing "${tool_packages[@]}" "${test_packages[@]}"; }
+run_demo() { "$BUILD/rotorbeam" demo --out "$BUILD/demo"; }
+test_release() { ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS"; }
+fuzz_default() { fuzz "${FUZZ_SECONDS:-60}"; }
+
 case "${1:-}" in
-  demo) install_missing; build; "$BUILD/rotorbeam" demo --out "$BUILD/demo" ;;
-  test)
-    install_missing
-    build
-    ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS"
-    test_sanitized
-    fuzz "${FUZZ_SECONDS:-60}"
-    ;;
-  build) install_missing; build ;;
-  fuzz) install_missing; fuzz "${2:-60}" ;;
+  demo) run_stages "install:install_tool" "build:build_tool" "demo:run_demo" ;;
+  test) run_stages "install:install_all" "Release build:build" "Release tests:test_release" \
+                   "sanitized build and tests:test_sanitized" "fuzzer:fuzz_default" ;;
+  build) run_stages "install:install_all" "build:build" ;;
+  fuzz) run_stages "install:install_all" "fuzzer:fuzz ${2:-60}" ;;
   *) echo "usage: ./dev.sh demo|test|build|fuzz [SECONDS]" >&2; exit 2 ;;
 esac
