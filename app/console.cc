@@ -1,5 +1,6 @@
 #include "console.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -24,18 +25,28 @@ std::string FormatEquilibrium(const EquilibriumSummary& s) {
 std::string FormatModes(const ModesResult& modes, double omega, int blades) {
   const double rev_hz = std::abs(omega) / (2 * std::numbers::pi);
   const bool by_blade = blades > 1;
-  std::string out = fmt::format("{:>3}  {}{:>12}  {:>9}  {:>10}  {:<8} {:>6} {:>6} {:>7} {:>6}\n",
-                                "#", by_blade ? "blade  " : "", "f [Hz]", "f [/rev]", "damping",
-                                "type", "flap", "lag", "torsion", "axial");
+  std::string out =
+      fmt::format("{:>3}  {}{:>12}  {:>9}  {:>10}  {:>11}  {:<13} {:>6} {:>6} {:>7} {:>6}\n", "#",
+                  by_blade ? "blade  " : "", "f [Hz]", "f [/rev]", "damping", "Re [1/s]", "type",
+                  "flap", "lag", "torsion", "axial");
   int i = 1;
+  bool any_overdamped = false;
   for (const Mode& m : modes.modes) {
     const std::string per_rev = rev_hz > 0 ? fmt::format("{:9.4f}", m.frequency_hz / rev_hz)
                                            : std::string(9, '-');
     const std::string blade = by_blade ? fmt::format("{:>5}  ", m.blade + 1) : "";
-    out += fmt::format("{:>3}  {}{:12.5f}  {}  {:10.3e}  {:<8} {:6.3f} {:6.3f} {:7.3f} {:6.3f}\n",
-                       i++, blade, m.frequency_hz, per_rev, m.damping_ratio, m.type,
-                       m.energy.flap, m.energy.lag, m.energy.torsion, m.energy.axial);
+    const std::string frequency =
+        m.overdamped() ? fmt::format("{:>12}", "overdamped") : fmt::format("{:12.5f}", m.frequency_hz);
+    any_overdamped = any_overdamped || m.overdamped();
+    const std::string type = std::string(ToString(m.type)) + (m.rigid ? " (rigid)" : "");
+    out += fmt::format(
+        "{:>3}  {}{}  {}  {:10.3e}  {:11.4e}  {:<13} {:6.3f} {:6.3f} {:7.3f} {:6.3f}\n", i++,
+        blade, frequency, m.overdamped() ? std::string(9, '-') : per_rev, m.damping_ratio,
+        m.real_part(), type, m.energy.flap, m.energy.lag, m.energy.torsion, m.energy.axial);
   }
+  if (any_overdamped)
+    out += "  overdamped: a real root, decaying at the rate Re without oscillating; it is not "
+           "counted in --modes\n";
   return out;
 }
 
@@ -45,9 +56,15 @@ std::string CampbellTable(const CampbellResult& c) {
   out += "   (frequency [Hz])\n";
   for (size_t k = 0; k < c.omega.size(); ++k) {
     out += fmt::format("{:12.4f}", c.omega[k]);
-    for (const CampbellBranch& b : c.branches) out += fmt::format(" {:11.5f}", b.frequency_hz[k]);
+    for (const CampbellBranch& b : c.branches)
+      out += b.overdamped[k] ? fmt::format(" {:>11}", "-") : fmt::format(" {:11.5f}", b.frequency_hz[k]);
     out += "\n";
   }
+  const bool any_overdamped = std::any_of(c.branches.begin(), c.branches.end(), [](const auto& b) {
+    return std::find(b.overdamped.begin(), b.overdamped.end(), true) != b.overdamped.end();
+  });
+  if (any_overdamped)
+    out += "  -: overdamped at that speed (a real root; its decay rate is the JSON's real_part)\n";
   return out;
 }
 

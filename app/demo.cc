@@ -25,7 +25,7 @@ struct DemoRow {
 };
 
 double FirstTorsionHz(const Model& m, double omega, const Eigen::VectorXd& q) {
-  const std::vector<double> f = FrequenciesOfType(SolveModes(m, q, omega, 6), "torsion");
+  const std::vector<double> f = FrequenciesOfType(SolveModes(m, q, omega, 6), ModeType::torsion);
   return f.empty() ? std::nan("") : f.front();
 }
 

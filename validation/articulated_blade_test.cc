@@ -37,7 +37,7 @@ void RigidFrequencies(const Case& c, double* nu_flap, double* nu_lag) {
   const double rev_hz = kOmega / (2 * std::numbers::pi);
   *nu_flap = *nu_lag = -1;
   for (const Mode& mode : modes.modes) {
-    if (mode.type != "rigid") continue;
+    if (!mode.rigid) continue;
     double& nu = mode.energy.flap > mode.energy.lag ? *nu_flap : *nu_lag;
     if (nu < 0) nu = mode.frequency_hz / rev_hz;
   }
@@ -78,7 +78,7 @@ TEST(ArticulatedBlade, AtRestEachFreeHingeHasOneZeroFrequencyMode) {
   for (const Mode& mode : modes.modes) {
     if (mode.frequency_hz != 0.0) continue;
     ++zero;
-    EXPECT_EQ(mode.type, "rigid");
+    EXPECT_TRUE(mode.rigid);
     EXPECT_EQ(mode.damping_ratio, 0.0);
     for (int j = 0; j < m.hinge_count(); ++j) {
       // 1 at its hinge, the other hinge and the (stiff, unloaded) blade at round-off

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -95,6 +96,87 @@ TEST(Campbell, ADampedLagHingeFromRestBecomesOneBranchAtTheDampedFrequency) {
     }
   }
   EXPECT_EQ(lag_hinge, 1);
+}
+
+// The general articulated blade with its lag hinge free behind a damper so strong
+// (c = 4 I Omega_max, I the blade's lag inertia about the hinge) that the lag hinge's motion
+// is two real roots at every speed: an overdamped root is a decay rate (real_part), no
+// 0 Hz oscillation, and it takes no branch's place. The sweep's branches at each speed are
+// the lowest oscillating modes that `modes` finds there, as many as asked for, and the
+// overdamped root is listed by `modes` besides them.
+TEST(Campbell, AnOverdampedLagHingeIsNoBranchAndTakesNoBranchsPlace) {
+  Case c = testing::ArticulatedBladeCase();
+  for (RootStep& step : c.root)
+    if (step.kind == RootStep::Kind::hinge && step.hinge == HingeAxis::lag) {
+      step.stiffness = 0;
+      step.damping = 2.0e4;
+    }
+  const Model m = BuildModel(c);
+  const std::vector<double> omega = {10.0, 20.0, 30.0, 40.0};
+  const int count = 6;
+  const CampbellResult r = SolveCampbell(m, omega, count);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(static_cast<int>(r.branches.size()), count);
+  bool torsion = false;
+  for (const CampbellBranch& b : r.branches) torsion = torsion || b.type == ModeType::torsion;
+  EXPECT_TRUE(torsion);
+  for (size_t k = 0; k < omega.size(); ++k) {
+    const EquilibriumResult eq = SolveEquilibrium(m, omega[k]);
+    ASSERT_TRUE(eq.converged);
+    const ModesResult modes = SolveModes(m, eq.q, omega[k], count);
+    ASSERT_TRUE(modes.ok);
+    std::vector<double> oscillating, branches;
+    int overdamped = 0;
+    for (const Mode& mode : modes.modes) {
+      if (!mode.overdamped()) {
+        oscillating.push_back(mode.frequency_hz);
+        continue;
+      }
+      ++overdamped;
+      EXPECT_LT(mode.real_part(), 0);
+      EXPECT_EQ(mode.frequency_hz, 0);
+      EXPECT_EQ(mode.type, ModeType::lag);
+    }
+    EXPECT_GE(overdamped, 1) << omega[k];
+    ASSERT_EQ(static_cast<int>(oscillating.size()), count) << omega[k];
+    for (const CampbellBranch& b : r.branches) {
+      EXPECT_FALSE(b.overdamped[k]) << b.label;
+      branches.push_back(b.frequency_hz[k]);
+    }
+    std::sort(branches.begin(), branches.end());
+    for (int i = 0; i < count; ++i)
+      EXPECT_NEAR(branches[i], oscillating[i], 1e-6 * oscillating[i]) << omega[k] << " " << i;
+  }
+}
+
+// Labels as fan plots count them, hinge modes with the elastic ones: on the articulated
+// blade the flap hinge mode is F1 and the first elastic flap mode F2, the lag hinge mode L1;
+// on the stiff blade on the same hinges the hinge modes are rigid (their strain energy under
+// 1% of the potential energy) and still F1 and L1. Every type is a direction of motion.
+TEST(Campbell, HingeModesCountAsTheFirstOfTheirType) {
+  const CampbellResult r =
+      SolveCampbell(BuildModel(testing::ArticulatedBladeCase()), {20.0, 30.0, 40.0}, 5);
+  ASSERT_TRUE(r.ok) << r.message;
+  const CampbellBranch* f1 = Find(r, "F1");
+  const CampbellBranch* f2 = Find(r, "F2");
+  const CampbellBranch* l1 = Find(r, "L1");
+  ASSERT_TRUE(f1 && f2 && l1);
+  EXPECT_EQ(f1->type, ModeType::flap);
+  EXPECT_EQ(f2->type, ModeType::flap);
+  EXPECT_EQ(l1->type, ModeType::lag);
+  EXPECT_LT(f1->frequency_hz.back(), f2->frequency_hz.back());
+  for (const CampbellBranch& b : r.branches) EXPECT_NE(b.label.front(), 'R') << b.label;
+  const double I = testing::RigidArticulated::HingeInertia();
+  const CampbellResult stiff = SolveCampbell(
+      BuildModel(testing::RigidArticulatedCase(0.0, 0.3 * I * 900, 0.3 * I * 900)),
+      {10.0, 20.0, 30.0}, 3);
+  ASSERT_TRUE(stiff.ok) << stiff.message;
+  const CampbellBranch* hinge_flap = Find(stiff, "F1");
+  const CampbellBranch* hinge_lag = Find(stiff, "L1");
+  ASSERT_TRUE(hinge_flap && hinge_lag);
+  EXPECT_TRUE(hinge_flap->rigid && hinge_lag->rigid);
+  EXPECT_EQ(hinge_flap->type, ModeType::flap);
+  EXPECT_EQ(hinge_lag->type, ModeType::lag);
 }
 
 // The paper's case from 0 to 100 rad/s: T1 from 9.10 Hz to 18.2 Hz.

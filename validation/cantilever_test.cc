@@ -25,13 +25,13 @@ constexpr double kBetaL[3] = {1.8751040687, 4.6940911330, 7.8547574382};
 testing::UniformBeam Slender(int elements) { return testing::SlenderCantilever(elements); }
 
 // The `count` lowest frequencies of one type at the equilibrium at omega.
-std::vector<double> LowestOfType(const Model& m, double omega, const std::string& type,
+std::vector<double> LowestOfType(const Model& m, double omega, ModeType type,
                                  int count) {
   const EquilibriumResult eq = SolveEquilibrium(m, omega);
   EXPECT_TRUE(eq.converged);
   std::vector<double> f = FrequenciesOfType(SolveModes(m, eq.q, omega, 24), type);
   if (static_cast<int>(f.size()) > count) f.resize(count);
-  EXPECT_EQ(static_cast<int>(f.size()), count) << type;
+  EXPECT_EQ(static_cast<int>(f.size()), count) << ToString(type);
   return f;
 }
 
@@ -47,9 +47,9 @@ double QuarterWaveHz(const testing::UniformBeam& b, double stiffness, double ine
 TEST(Cantilever, NonRotatingBendingAndAxialFrequenciesMatchBeamTheory) {
   const testing::UniformBeam b = Slender(20);
   const Model m = BuildModel(testing::UniformBeamCase(b));
-  const auto flap = LowestOfType(m, 0, "flap", 3);
-  const auto lag = LowestOfType(m, 0, "lag", 3);
-  const auto axial = LowestOfType(m, 0, "axial", 2);
+  const auto flap = LowestOfType(m, 0, ModeType::flap, 3);
+  const auto lag = LowestOfType(m, 0, ModeType::lag, 3);
+  const auto axial = LowestOfType(m, 0, ModeType::axial, 2);
   ASSERT_EQ(flap.size() + lag.size() + axial.size(), 8u);
   for (int n = 0; n < 3; ++n) {
     EXPECT_NEAR(flap[n], BendingHz(b, b.EI_flap, n), 5e-5 * flap[n]) << "flap " << n;
@@ -71,7 +71,7 @@ testing::UniformBeam TorsionBeam(int elements) {
 TEST(Cantilever, NonRotatingTorsionFrequenciesMatchBeamTheory) {
   const testing::UniformBeam b = TorsionBeam(20);
   const Model m = BuildModel(testing::UniformBeamCase(b));
-  const auto torsion = LowestOfType(m, 0, "torsion", 3);
+  const auto torsion = LowestOfType(m, 0, ModeType::torsion, 3);
   ASSERT_EQ(torsion.size(), 3u);
   for (int n = 0; n < 3; ++n)
     EXPECT_NEAR(torsion[n], QuarterWaveHz(b, b.GJ, b.I20 + b.I02, n), 1e-6 * torsion[n]) << n;
@@ -84,9 +84,9 @@ TEST(Cantilever, FrequenciesConvergeAtTheExpectedOrder) {
   std::vector<double> err_flap, err_tors;
   for (int ne : {4, 8, 16}) {
     const testing::UniformBeam b = Slender(ne);
-    const auto f = LowestOfType(BuildModel(testing::UniformBeamCase(b)), 0, "flap", 2);
+    const auto f = LowestOfType(BuildModel(testing::UniformBeamCase(b)), 0, ModeType::flap, 2);
     const testing::UniformBeam bt = TorsionBeam(ne);
-    const auto t = LowestOfType(BuildModel(testing::UniformBeamCase(bt)), 0, "torsion", 2);
+    const auto t = LowestOfType(BuildModel(testing::UniformBeamCase(bt)), 0, ModeType::torsion, 2);
     ASSERT_EQ(f.size() + t.size(), 4u);
     err_flap.push_back(std::abs(f[1] / BendingHz(b, b.EI_flap, 1) - 1));
     err_tors.push_back(std::abs(t[1] / QuarterWaveHz(bt, bt.GJ, bt.I20 + bt.I02, 1) - 1));
@@ -129,7 +129,7 @@ TEST(Cantilever, StaticTipDeflectionsMatchBeamTheory) {
 TEST(RotatingCantilever, FlapFrequenciesMatchThePublishedTable) {
   const Model m = BuildModel(testing::UniformBeamCase(testing::NondimensionalCantilever(20)));
   for (const RotatingCantileverRow& row : kRotatingCantileverFlap) {
-    const auto f = LowestOfType(m, row.lambda, "flap", 3);
+    const auto f = LowestOfType(m, row.lambda, ModeType::flap, 3);
     for (int n = 0; n < 3; ++n)
       EXPECT_NEAR(kTwoPi * f[n], row.omega_bar[n], 1e-4 * row.omega_bar[n])
           << "lambda " << row.lambda << " mode " << n + 1;

@@ -36,7 +36,7 @@ double TwistDeg(const Case& c, double omega) {
 double FirstTorsionHz(const Case& c, double omega) {
   const Model m = BuildModel(c);
   const EquilibriumResult eq = SolveEquilibrium(m, omega);
-  const std::vector<double> f = FrequenciesOfType(SolveModes(m, eq.q, omega, 4), "torsion");
+  const std::vector<double> f = FrequenciesOfType(SolveModes(m, eq.q, omega, 4), ModeType::torsion);
   if (f.empty()) ADD_FAILURE() << "no torsion mode";
   return f.empty() ? 0.0 : f.front();
 }

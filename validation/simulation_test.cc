@@ -181,8 +181,8 @@ TEST(Simulation, FreeResponseShowsTheFrequenciesOfTheEigenAnalysis) {
   ASSERT_TRUE(eq.converged);
   const ModesResult modes = SolveModes(m, eq.q, c.rotor.omega, 6);
   ASSERT_TRUE(modes.ok);
-  const double f_flap = FrequenciesOfType(modes, "flap").at(0);
-  const double f_lag = FrequenciesOfType(modes, "lag").at(0);
+  const double f_flap = FrequenciesOfType(modes, ModeType::flap).at(0);
+  const double f_lag = FrequenciesOfType(modes, ModeType::lag).at(0);
   TimeFunction pulse;
   pulse.type = TimeFunction::Type::pulse;
   pulse.start = 0.01;

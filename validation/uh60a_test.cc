@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -33,7 +35,7 @@ TEST(Uh60a, FanPlotAt100PercentSpeedWithinIssue5Criteria) {
     const double error = ours[i].frequency_hz / published[i] - 1;
     EXPECT_LT(std::abs(error), testing::Uh60aCriterion(fan.labels[i]))
         << fan.labels[i] << ": published " << published[i] << " Hz, ours "
-        << ours[i].frequency_hz << " Hz (" << ours[i].type << ")";
+        << ours[i].frequency_hz << " Hz (" << ToString(ours[i].type) << ")";
   }
   // what the mode at each place is: l1 the lag hinge, f1 the flap hinge, f4 the second lag
   EXPECT_GT(ours[0].energy.lag, 0.9);
@@ -73,6 +75,23 @@ TEST(Uh60a, TrackedBranchesKeepTheirFrequencyOrderFrom30To100Percent) {
     EXPECT_NEAR(b[i]->frequency_hz.back(), ours[i].frequency_hz, 1e-6 * ours[i].frequency_hz)
         << b[i]->label;
   }
+  // Labels in the fan plot's own convention, hinge modes counted with the elastic ones: the
+  // lag hinge mode L1, the flap hinge mode F1, the first elastic flap mode F2. The fan plot's
+  // names (the digitizer's, not verified) are ours but in the cluster at 20-22 Hz, where the
+  // modes are coupled: its f3 is our T1/F3 (62% torsion, 35% flap: the third mode with flap
+  // content), its "f4" by our energies a lag mode (L2, 86% lag), its "t1" our F4 (80% flap).
+  const std::vector<std::string> expected = {"L1", "F1", "F2", "T1/F3", "L2", "F4", "F5"};
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(b[i]->label, expected[i]) << i;
+    std::string published = fan.labels[i];
+    for (char& ch : published) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    if (i != 4 && i != 5) {
+      EXPECT_NE(expected[i].find(published), std::string::npos) << published << " " << i;
+    }
+  }
+  EXPECT_TRUE(b[1]->rigid);  // the flap hinge mode of the stiff-in-flap blade
+  EXPECT_EQ(b[0]->type, ModeType::lag);
+  EXPECT_EQ(b[1]->type, ModeType::flap);
 }
 
 // The published lag hinge branch itself, its raw digitized points from 30% to 100% speed
@@ -133,7 +152,7 @@ TEST(Uh60a, HalvingTheElementSizeChangesThe100PercentFrequenciesByUnder0p2Percen
   const std::vector<Mode> a = testing::OscillatoryModes(BuildModel(coarse), kUh60aOmega, 7);
   const std::vector<Mode> b = testing::OscillatoryModes(BuildModel(fine), kUh60aOmega, 7);
   for (size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].type, b[i].type) << i;
+    EXPECT_STREQ(ToString(a[i].type), ToString(b[i].type)) << i;
     EXPECT_LT(std::abs(b[i].frequency_hz / a[i].frequency_hz - 1), 2e-3)
         << i << ": " << a[i].frequency_hz << " -> " << b[i].frequency_hz << " Hz";
   }

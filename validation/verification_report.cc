@@ -43,7 +43,7 @@ struct Row {
   bool Ok() const { return std::abs(Error()) <= tolerance; }
 };
 
-std::vector<double> Frequencies(const Model& m, double omega, const std::string& type) {
+std::vector<double> Frequencies(const Model& m, double omega, ModeType type) {
   const EquilibriumResult eq = SolveEquilibrium(m, omega);
   return FrequenciesOfType(SolveModes(m, eq.q, omega, 24), type);
 }
@@ -62,8 +62,8 @@ void PropellerMoment(const std::string& src, std::vector<Row>* rows) {
                      com ? "eq. (17) exact; paper VAST-BAM -0.74" : "no propeller moment; paper 0",
                      com ? ref.theta_flex_exact_deg : 0.0, TipElasticTwist(m, eq.q) / kDeg,
                      com ? 7.5e-4 : 1e-9, true});
-    const double rest = Frequencies(m, 0.0, "torsion").at(0);
-    const double spin = Frequencies(m, 100.0, "torsion").at(0);
+    const double rest = Frequencies(m, 0.0, ModeType::torsion).at(0);
+    const double spin = Frequencies(m, 100.0, ModeType::torsion).at(0);
     if (com) {
       rows->push_back({"propeller moment, T1 at rest [Hz]", "sqrt(k/I); paper 9.10",
                        ref.f_rest_hz, rest, 1e-3, false});
@@ -91,7 +91,7 @@ void Cantilever(std::vector<Row>* rows) {
   const testing::UniformBeam b = testing::SlenderCantilever(20);
   const Model m = BuildModel(testing::UniformBeamCase(b));
   const double bl[3] = {1.8751040687, 4.6940911330, 7.8547574382};
-  const auto flap = Frequencies(m, 0, "flap");
+  const auto flap = Frequencies(m, 0, ModeType::flap);
   for (int n = 0; n < 3; ++n) {
     rows->push_back({fmt::format("uniform cantilever, flap {} [Hz], 20 elements", n + 1),
                      "Euler-Bernoulli (beta L)^2",
@@ -99,14 +99,14 @@ void Cantilever(std::vector<Row>* rows) {
                      5e-5, false});
   }
   rows->push_back({"uniform cantilever, axial 1 [Hz]", "sqrt(EA/m) / (4 L)",
-                   std::sqrt(b.EA / b.I00) / (4 * b.length), Frequencies(m, 0, "axial").at(0),
+                   std::sqrt(b.EA / b.I00) / (4 * b.length), Frequencies(m, 0, ModeType::axial).at(0),
                    1e-6, false});
   testing::UniformBeam t = b;
   t.I20 = t.I02 = 0.01;
   t.EI_flap = t.EI_lag = 1e7;
   rows->push_back({"uniform cantilever, torsion 1 [Hz]", "sqrt(GJ/I_p) / (4 L)",
                    std::sqrt(t.GJ / 0.02) / (4 * t.length),
-                   Frequencies(BuildModel(testing::UniformBeamCase(t)), 0, "torsion").at(0), 1e-6,
+                   Frequencies(BuildModel(testing::UniformBeamCase(t)), 0, ModeType::torsion).at(0), 1e-6,
                    false});
   Model ml = BuildModel(testing::UniformBeamCase(b));
   AddPointLoad(&ml, b.length, Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d::Zero());
@@ -132,7 +132,7 @@ void RotatingCantilever(std::vector<Row>* rows) {
   const Model m = BuildModel(testing::UniformBeamCase(testing::NondimensionalCantilever(20)));
   for (const RotatingCantileverRow& r : kRotatingCantileverFlap) {
     if (r.lambda != 6 && r.lambda != 12) continue;
-    const auto f = Frequencies(m, r.lambda, "flap");
+    const auto f = Frequencies(m, r.lambda, ModeType::flap);
     for (int n = 0; n < 3; ++n) {
       rows->push_back({fmt::format("rotating cantilever, lambda {:g}, flap {}", r.lambda, n + 1),
                        "Wright et al. 1982 (reproduced independently)", r.omega_bar[n],
@@ -153,7 +153,7 @@ void Articulated(std::vector<Row>* rows) {
     const ModesResult modes = SolveModes(m, eq.q, omega, 4);
     double nu_flap = 0, nu_lag = 0;
     for (const Mode& mode : modes.modes) {
-      if (mode.type != "rigid") continue;
+      if (!mode.rigid) continue;
       double& nu = mode.energy.flap > mode.energy.lag ? nu_flap : nu_lag;
       if (nu == 0) nu = mode.frequency_hz * kTwoPi / omega;
     }

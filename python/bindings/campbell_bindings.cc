@@ -66,7 +66,10 @@ CampbellOut RunCampbell(const Case& in, const std::optional<std::vector<double>>
 void RegisterCampbell(py::module_& m) {
   py::class_<CampbellBranch>(m, "CampbellBranch", "One mode tracked over the rotor speeds.")
       .def_readonly("label", &CampbellBranch::label, "F1, L1, T1, ...; coupled e.g. T1/F3")
-      .def_readonly("type", &CampbellBranch::type, "dominant type at the labelling speed")
+      .def_property_readonly("type", [](const CampbellBranch& b) { return std::string(ToString(b.type)); },
+                             "dominant type at the labelling speed: flap | lag | torsion | axial")
+      .def_readonly("rigid", &CampbellBranch::rigid, "rigid at the labelling speed")
+      .def_property_readonly("real_part", [](const CampbellBranch& b) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(b.real_part.data(), b.real_part.size())); }, "Re lambda [1/s] per speed")
       .def_property_readonly("frequency_hz", [](const CampbellBranch& b) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(b.frequency_hz.data(), b.frequency_hz.size())); }, "[Hz] per speed")
       .def_property_readonly("damping_ratio", [](const CampbellBranch& b) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(b.damping_ratio.data(), b.damping_ratio.size())); }, "per speed")
       .def_property_readonly("energy_fractions",

@@ -50,7 +50,13 @@ void RegisterModes(py::module_& m) {
       .def_readonly("eigenvalue", &Mode::lambda, "lambda [1/s] (complex)")
       .def_readonly("frequency_hz", &Mode::frequency_hz, "|Im lambda| / (2 pi) [Hz]")
       .def_readonly("damping_ratio", &Mode::damping_ratio, "-Re lambda / |lambda|")
-      .def_readonly("type", &Mode::type, "flap | lag | torsion | axial | rigid")
+      .def_property_readonly("type", [](const Mode& mo) { return std::string(ToString(mo.type)); },
+                             "the direction with the largest energy: flap | lag | torsion | axial")
+      .def_readonly("rigid", &Mode::rigid,
+                    "the blade's strain energy under 1% of the potential energy (a hinge mode)")
+      .def_property_readonly("real_part", &Mode::real_part, "Re lambda [1/s] (decay rate < 0)")
+      .def_property_readonly("overdamped", &Mode::overdamped,
+                             "a real root: decays at real_part without oscillating")
       .def_property_readonly("energy_fractions", [](const Mode& mo) { return Fractions(mo.energy); },
                              "kinetic energy split {flap, lag, torsion, axial}")
       .def_readonly("shape", &Mode::shape,
@@ -58,7 +64,8 @@ void RegisterModes(py::module_& m) {
       .def_property_readonly("blade", [](const Mode& mo) { return mo.blade + 1; },
                              "which blade (1-based, as in the JSON)")
       .def("__repr__", [](const Mode& mo) {
-        return "<rotorbeam.Mode " + mo.type + " " + std::to_string(mo.frequency_hz) + " Hz>";
+        return "<rotorbeam.Mode " + std::string(ToString(mo.type)) + (mo.rigid ? " (rigid) " : " ") +
+               std::to_string(mo.frequency_hz) + " Hz>";
       });
 
   py::class_<ModesOut>(
@@ -100,10 +107,10 @@ void RegisterModes(py::module_& m) {
       .def_property_readonly("types",
                              [](const ModesOut& o) {
                                std::vector<std::string> t;
-                               for (const Mode& mo : o.modes.modes) t.push_back(mo.type);
+                               for (const Mode& mo : o.modes.modes) t.push_back(ToString(mo.type));
                                return t;
                              },
-                             "mode types: flap | lag | torsion | axial | rigid")
+                             "mode types: flap | lag | torsion | axial")
       .def_property_readonly("energy_fractions",
                              [](const ModesOut& o) {
                                Eigen::MatrixXd e(o.modes.modes.size(), 4);
@@ -122,7 +129,11 @@ void RegisterModes(py::module_& m) {
       .def_property_readonly("model", [](const ModesOut& o) { return std::const_pointer_cast<Model>(o.model); },
                              "the Model the modes belong to (DOF map, node arc lengths)")
       .def("frequencies_of_type",
-           [](const ModesOut& o, const std::string& type) { return FrequenciesOfType(o.modes, type); },
+           [](const ModesOut& o, const std::string& type) {
+             const std::optional<ModeType> t = ModeTypeFromString(type);
+             if (!t) throw py::value_error("type: expected flap, lag, torsion or axial, got '" + type + "'");
+             return FrequenciesOfType(o.modes, *t);
+           },
            py::arg("type"), "frequencies [Hz] of the modes of one type, lowest first")
       .def("mode_shapes_csv", [](const ModesOut& o) { return ModeShapesCsv(*o.model, o.modes); },
            "The table `rotorbeam modes --out` writes (mode_shapes.csv), as text.")

@@ -55,7 +55,7 @@ inline std::vector<Mode> OscillatoryModes(const Model& m, double omega, int coun
   if (!r.ok) throw std::runtime_error("UH-60A modes: " + r.message);
   std::vector<Mode> modes;
   for (const Mode& mode : r.modes) {
-    if (mode.frequency_hz > 1e-3 && mode.damping_ratio < 0.999 && int(modes.size()) < count)
+    if (mode.frequency_hz > 1e-3 && !mode.overdamped() && int(modes.size()) < count)
       modes.push_back(mode);
   }
   if (int(modes.size()) < count) throw std::runtime_error("UH-60A: too few oscillatory modes");

@@ -1,6 +1,7 @@
 #include "rotorbeam/analysis/campbell.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <map>
 
@@ -12,11 +13,13 @@ namespace rotorbeam {
 namespace {
 
 // The types of a mode with more than `share` of its energy, largest first.
-std::vector<std::pair<double, std::string>> Content(const EnergyFractions& e, double share) {
-  std::vector<std::pair<double, std::string>> c = {
-      {e.flap, "flap"}, {e.lag, "lag"}, {e.torsion, "torsion"}, {e.axial, "axial"}};
+std::vector<std::pair<double, ModeType>> Content(const EnergyFractions& e, double share) {
+  std::vector<std::pair<double, ModeType>> c = {{e.flap, ModeType::flap},
+                                                {e.lag, ModeType::lag},
+                                                {e.torsion, ModeType::torsion},
+                                                {e.axial, ModeType::axial}};
   std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<std::pair<double, std::string>> out;
+  std::vector<std::pair<double, ModeType>> out;
   for (const auto& x : c)
     if (x.first > share || out.empty()) out.push_back(x);
   return out;
@@ -46,33 +49,37 @@ Eigen::VectorXd PredictEquilibrium(const std::vector<double>& omega, size_t k,
   return start;
 }
 
-char Letter(const std::string& type) {
-  return type == "flap" ? 'F' : type == "lag" ? 'L' : type == "torsion" ? 'T'
-                              : type == "axial" ? 'A' : 'R';
+char Letter(ModeType type) {
+  switch (type) {
+    case ModeType::flap: return 'F';
+    case ModeType::lag: return 'L';
+    case ModeType::torsion: return 'T';
+    case ModeType::axial: return 'A';
+  }
+  return '?';
 }
 
-// Labels by order of frequency at the last speed: a branch counts in the order of every
-// type with more than 25% of its energy (so a torsion-flap mode is T1/F3).
+// Labels by order of frequency at the last speed (an overdamped root there, at 0 Hz, by its
+// decay rate): a branch counts in the order of every type with more than 25% of its energy
+// (so a torsion-flap mode is T1/F3), rigid or elastic.
 void LabelBranches(std::vector<CampbellBranch>* branches) {
   std::vector<int> order(branches->size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return (*branches)[a].frequency_hz.back() < (*branches)[b].frequency_hz.back();
-  });
-  std::map<std::string, int> seen;
+  const auto key = [&](int i) {
+    const CampbellBranch& b = (*branches)[i];
+    return std::pair{b.frequency_hz.back(), std::abs(b.real_part.back())};
+  };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+  std::map<ModeType, int> seen;
   for (int i : order) {
     CampbellBranch& br = (*branches)[i];
-    if (br.type == "rigid") {
-      br.label = fmt::format("R{}", ++seen["rigid"]);
-    } else {
-      const auto c = Content(br.energy.back(), 0.25);
-      std::string label;
-      for (size_t k = 0; k < std::min<size_t>(2, c.size()); ++k) {
-        if (k) label += "/";
-        label += fmt::format("{}{}", Letter(c[k].second), ++seen[c[k].second]);
-      }
-      br.label = label;
+    const auto c = Content(br.energy.back(), 0.25);
+    std::string label;
+    for (size_t k = 0; k < std::min<size_t>(2, c.size()); ++k) {
+      if (k) label += "/";
+      label += fmt::format("{}{}", Letter(c[k].second), ++seen[c[k].second]);
     }
+    br.label = label;
   }
 }
 
@@ -85,7 +92,7 @@ CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omeg
   res.omega = omega;
   // Branches may leave the lowest `count` as the speed changes: two modes more are solved
   // for (four cost 13% more per speed over the tests' and the benchmark's sweeps, with the
-  // same branches).
+  // same branches). Overdamped roots come besides them (SolveModes).
   const int window = count + 2;
   std::vector<Eigen::VectorXd> q_past;  // the equilibria at the last three speeds, newest last
   SparseMatrix K_last;                   // the last speed's tangent stiffness
@@ -103,7 +110,9 @@ CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omeg
     if (q_past.size() == 3) q_past.erase(q_past.begin());
     q_past.push_back(eq.q);
     const ModesResult modes = SolveModes(model, eq.q, omega[k], window);
-    if (!modes.ok || static_cast<int>(modes.modes.size()) < count) {
+    const auto oscillating = std::count_if(modes.modes.begin(), modes.modes.end(),
+                                           [](const Mode& m) { return !m.overdamped(); });
+    if (!modes.ok || oscillating < count) {
       res.message = fmt::format("at omega = {:g} rad/s: {}", omega[k],
                                 modes.ok ? "too few modes" : modes.message);
       return res;
@@ -111,7 +120,8 @@ CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omeg
     std::vector<int> pick(count);
     if (k == 0) {
       res.branches.resize(count);
-      for (int b = 0; b < count; ++b) pick[b] = b;
+      for (int b = 0, j = 0; b < count; ++j)
+        if (!modes.modes[j].overdamped()) pick[b++] = j;
     } else {
       std::vector<Eigen::VectorXcd> now;
       for (const Mode& m : modes.modes) now.push_back(m.shape);
@@ -137,8 +147,11 @@ CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omeg
       CampbellBranch& br = res.branches[b];
       br.frequency_hz.push_back(m.frequency_hz);
       br.damping_ratio.push_back(m.damping_ratio);
+      br.real_part.push_back(m.real_part());
+      br.overdamped.push_back(m.overdamped());
       br.energy.push_back(m.energy);
       br.type = m.type;
+      br.rigid = m.rigid;
       shapes[b] = m.shape;
     }
     if (progress) progress(static_cast<int>(k + 1), static_cast<int>(omega.size()));
@@ -155,7 +168,8 @@ CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omeg
       res.branches.erase(res.branches.begin() + b);
   LabelBranches(&res.branches);
   std::sort(res.branches.begin(), res.branches.end(), [](const auto& a, const auto& b) {
-    return a.frequency_hz.back() < b.frequency_hz.back();
+    return std::pair{a.frequency_hz.back(), std::abs(a.real_part.back())} <
+           std::pair{b.frequency_hz.back(), std::abs(b.real_part.back())};
   });
   res.ok = true;
   return res;

@@ -156,14 +156,6 @@ Eigen::VectorXd QuadraticForms(const SparseMatrix& A, const Eigen::MatrixXcd& R)
   return out;
 }
 
-std::string TypeOf(const EnergyFractions& f) {
-  const std::pair<double, const char*> c[] = {
-      {f.flap, "flap"}, {f.lag, "lag"}, {f.torsion, "torsion"}, {f.axial, "axial"}};
-  return std::max_element(std::begin(c), std::end(c),
-                          [](const auto& a, const auto& b) { return a.first < b.first; })
-      ->second;
-}
-
 // The zero-frequency motions of free hinges: lambda = 0 with one eigenvector per free
 // direction, which a Krylov method (one vector per distinct eigenvalue) does not separate.
 // They span the null space of K: two steps of block inverse iteration from the hinge unit
@@ -208,10 +200,36 @@ std::vector<Eigen::VectorXd> FreeHingeMotions(const Model& model, const Lineariz
 
 }  // namespace
 
-std::vector<double> FrequenciesOfType(const ModesResult& modes, const std::string& type) {
+const char* ToString(ModeType type) {
+  switch (type) {
+    case ModeType::flap: return "flap";
+    case ModeType::lag: return "lag";
+    case ModeType::torsion: return "torsion";
+    case ModeType::axial: return "axial";
+  }
+  return "";
+}
+
+std::optional<ModeType> ModeTypeFromString(std::string_view name) {
+  for (ModeType t : {ModeType::flap, ModeType::lag, ModeType::torsion, ModeType::axial})
+    if (name == ToString(t)) return t;
+  return std::nullopt;
+}
+
+ModeType TypeOf(const EnergyFractions& f) {
+  const std::pair<double, ModeType> c[] = {{f.flap, ModeType::flap},
+                                           {f.lag, ModeType::lag},
+                                           {f.torsion, ModeType::torsion},
+                                           {f.axial, ModeType::axial}};
+  return std::max_element(std::begin(c), std::end(c),
+                          [](const auto& a, const auto& b) { return a.first < b.first; })
+      ->second;
+}
+
+std::vector<double> FrequenciesOfType(const ModesResult& modes, ModeType type) {
   std::vector<double> f;
   for (const Mode& m : modes.modes)
-    if (m.type == type) f.push_back(m.frequency_hz);
+    if (m.type == type && !m.overdamped()) f.push_back(m.frequency_hz);
   return f;
 }
 
@@ -226,35 +244,36 @@ SpanBasis SpanBasisAt(const Model& model, int element) {
   return b;
 }
 
-ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omega, int count,
-                       int blade) {
-  ModesResult res;
-  const Linearization lin = Linearize(model, q, SteadyDrive(model, omega, 1.0, blade));
-  const Eigen::Index n = model.free_dofs();
-  // Each oscillatory mode is a conjugate pair: ask for both, and some margin.
-  const Eigen::Index nev = std::min<Eigen::Index>(2 * n - 2, 2 * count + 2);
-  // Subspace: 2 nev + 5 converges in one pass or two for the example cases and the
-  // benchmark's sweep (2.5 nev, the earlier choice, costs 10% more there: orthogonalization
-  // ~ ncv^2 n, the Schur form ~ ncv^3); one that does not converge within a few restarts is
-  // enlarged rather than iterated (restarts of a too small subspace can stall).
-  const Eigen::Index ncv = std::min<Eigen::Index>(2 * n, std::max<Eigen::Index>(2 * nev + 5, 20));
-  StateSpaceShiftInvert op(lin.K, lin.D, lin.M, model.hinge_count());
-  // A small negative shift keeps P(sigma) regular for zero-frequency (rigid) modes.
-  const double sigma = -1e-2;
-  Eigen::VectorXcd lambda;
-  Eigen::MatrixXcd z;
+namespace {
+
+struct Eigenpairs {
   bool converged = false;
-  // Arnoldi with a growing subspace; a small system that still fails (tightly clustered
-  // or huge spread of eigenvalues) is solved densely, which is cheap at that size.
+  Eigen::VectorXcd lambda;
+  Eigen::MatrixXcd z;  // first-order state vectors (displacement part first)
+};
+
+// The nev eigenvalues of the linearization nearest the shift, with their vectors: Arnoldi
+// on the shift-inverted first-order system (Spectra) with a growing subspace; a small
+// system that still fails (tightly clustered or huge spread of eigenvalues) is solved
+// densely, which is cheap at that size.
+Eigenpairs SolveEigenpairs(const Linearization& lin, StateSpaceShiftInvert& op, Eigen::Index nev,
+                           double sigma, std::string* message) {
+  const Eigen::Index n = lin.K.rows();
+  Eigenpairs out;
+  // Subspace: 2 nev + 5 converges in one pass or two for the example cases and the
+  // benchmark's sweep (2.5 nev costs 10% more there: orthogonalization ~ ncv^2 n, the Schur
+  // form ~ ncv^3); one that does not converge within a few restarts is enlarged rather than
+  // iterated (restarts of a too small subspace can stall).
+  const Eigen::Index ncv = std::min<Eigen::Index>(2 * n, std::max<Eigen::Index>(2 * nev + 5, 20));
   const auto enlarge = [&](Eigen::Index m) {  // by nev / 2 twice, then doubled
     return std::min<Eigen::Index>(2 * n, m < ncv + nev ? m + std::max<Eigen::Index>(8, nev / 2)
                                                        : 2 * m);
   };
-  for (Eigen::Index ncv_try = ncv; !converged; ncv_try = enlarge(ncv_try)) {
+  for (Eigen::Index ncv_try = ncv; !out.converged; ncv_try = enlarge(ncv_try)) {
     Spectra::GenEigsRealShiftSolver<StateSpaceShiftInvert> eigs(op, nev, ncv_try, sigma);
     if (!op.ok()) {
-      res.message = "modes: the shifted stiffness matrix is singular";
-      return res;
+      *message = "modes: the shifted stiffness matrix is singular";
+      return out;
     }
     eigs.init();
     // Four restarts at most, to a residual of 1e-9 |theta| (at 1e-10 the restarts stalled on
@@ -268,13 +287,13 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
       computed = false;
     }
     if (computed && eigs.info() == Spectra::CompInfo::Successful) {
-      lambda = eigs.eigenvalues();
-      z = eigs.eigenvectors();
-      converged = true;
+      out.lambda = eigs.eigenvalues();
+      out.z = eigs.eigenvectors();
+      out.converged = true;
     }
     if (ncv_try == 2 * n) break;
   }
-  if (!converged && n <= 400) {
+  if (!out.converged && n <= 400) {
     const Eigen::MatrixXd M = lin.M, K = lin.K, D = lin.D;
     const Eigen::LDLT<Eigen::MatrixXd> Mf(M);
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
@@ -283,52 +302,88 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
     A.bottomRightCorner(n, n) = -Mf.solve(D);
     const Eigen::EigenSolver<Eigen::MatrixXd> es(A);
     if (es.info() == Eigen::Success) {
-      lambda = es.eigenvalues();
-      z = es.eigenvectors();
-      converged = true;
+      out.lambda = es.eigenvalues();
+      out.z = es.eigenvectors();
+      out.converged = true;
     }
   }
-  if (!converged) {
-    res.message = "modes: the eigen-solver did not converge";
-    return res;
-  }
-  const double lambda_max = lambda.cwiseAbs().maxCoeff();
-  // A free hinge's motion (|lambda| at round-off beside the other modes') has neither strain
-  // nor potential energy, both at round-off: rigid, at lambda = 0.
-  const double lambda_free = 1e-6 * lambda_max;
-  const auto add = [&](std::complex<double> l, Eigen::VectorXcd r) {
-    Mode m;
-    const bool free_motion = std::abs(l) <= lambda_free;
-    m.lambda = free_motion ? 0.0 : l;
-    m.frequency_hz = std::abs(m.lambda.imag()) / (2 * std::numbers::pi);
-    m.damping_ratio = std::abs(m.lambda) > 0 ? -m.lambda.real() / std::abs(m.lambda) : 0.0;
-    // Normalize: the largest nodal translation, rotation or hinge angle real and 1 (the
-    // differential DOFs, strains and twist rates, do not count).
-    Eigen::Index k = 0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const bool nodal = j >= model.flexible_dofs() || (j + kNodeDofs) % 10 < kNodeDofs;
-      if (nodal && std::abs(r(j)) > std::abs(r(k))) k = j;
+  if (!out.converged) *message = "modes: the eigen-solver did not converge";
+  return out;
+}
+
+}  // namespace
+
+ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omega, int count,
+                       int blade) {
+  ModesResult res;
+  const Linearization lin = Linearize(model, q, SteadyDrive(model, omega, 1.0, blade));
+  const Eigen::Index n = model.free_dofs();
+  StateSpaceShiftInvert op(lin.K, lin.D, lin.M, model.hinge_count());
+  // A small negative shift keeps P(sigma) regular for zero-frequency (rigid) modes.
+  const double sigma = -1e-2;
+  // Each oscillatory mode is a conjugate pair: ask for both, and some margin. An overdamped
+  // root takes one of those places without being a mode of the `count`: where the count is
+  // not reached, the eigenvalues are solved for again with one place more for each.
+  Eigen::Index nev = std::min<Eigen::Index>(2 * n - 2, 2 * count + 2);
+  for (;;) {
+    res.modes.clear();
+    const Eigenpairs pairs = SolveEigenpairs(lin, op, nev, sigma, &res.message);
+    if (!pairs.converged) return res;
+    const Eigen::VectorXcd& lambda = pairs.lambda;
+    const double lambda_max = lambda.cwiseAbs().maxCoeff();
+    // A free hinge's motion (|lambda| at round-off beside the other modes') has neither
+    // strain nor potential energy, both at round-off: rigid, at lambda = 0.
+    const double lambda_free = 1e-6 * lambda_max;
+    // A root whose imaginary part is round-off beside it is real: overdamped.
+    const double real_root = 1e-9;
+    const auto add = [&](std::complex<double> l, Eigen::VectorXcd r) {
+      Mode m;
+      const bool free_motion = std::abs(l) <= lambda_free;
+      m.lambda = free_motion ? 0.0 : std::abs(l.imag()) <= real_root * std::abs(l) ? l.real() : l;
+      m.frequency_hz = std::abs(m.lambda.imag()) / (2 * std::numbers::pi);
+      m.damping_ratio = std::abs(m.lambda) > 0 ? -m.lambda.real() / std::abs(m.lambda) : 0.0;
+      // Normalize: the largest nodal translation, rotation or hinge angle real and 1 (the
+      // differential DOFs, strains and twist rates, do not count).
+      Eigen::Index k = 0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const bool nodal = j >= model.flexible_dofs() || (j + kNodeDofs) % 10 < kNodeDofs;
+        if (nodal && std::abs(r(j)) > std::abs(r(k))) k = j;
+      }
+      if (std::abs(r(k)) > 0) r /= r(k);
+      m.rigid = free_motion;
+      m.shape = std::move(r);
+      m.blade = blade;
+      res.modes.push_back(std::move(m));
+    };
+    bool any_free = false;
+    for (Eigen::Index i = 0; i < lambda.size(); ++i)
+      any_free = any_free || std::abs(lambda(i)) <= lambda_free;
+    const std::vector<Eigen::VectorXd> free =
+        any_free ? FreeHingeMotions(model, lin, lambda_free) : std::vector<Eigen::VectorXd>{};
+    for (Eigen::Index i = 0; i < lambda.size(); ++i) {
+      const std::complex<double> l = lambda(i);
+      if (l.imag() < -real_root * std::abs(l)) continue;  // one of each conjugate pair
+      if (!free.empty() && std::abs(l) <= lambda_free) continue;  // added from the null space
+      add(l, pairs.z.col(i).head(n));
     }
-    if (std::abs(r(k)) > 0) r /= r(k);
-    m.type = free_motion ? "rigid" : "";
-    m.shape = std::move(r);
-    m.blade = blade;
-    res.modes.push_back(std::move(m));
-  };
-  bool any_free = false;
-  for (Eigen::Index i = 0; i < lambda.size(); ++i) any_free = any_free || std::abs(lambda(i)) <= lambda_free;
-  const std::vector<Eigen::VectorXd> free = any_free ? FreeHingeMotions(model, lin, lambda_free)
-                                                     : std::vector<Eigen::VectorXd>{};
-  for (Eigen::Index i = 0; i < lambda.size(); ++i) {
-    const std::complex<double> l = lambda(i);
-    if (l.imag() < -1e-9 * std::abs(l)) continue;  // keep one of each conjugate pair
-    if (!free.empty() && std::abs(l) <= lambda_free) continue;  // added from the null space
-    add(l, z.col(i).head(n));
+    for (const Eigen::VectorXd& x : free) add(0.0, x.cast<std::complex<double>>());
+    std::sort(res.modes.begin(), res.modes.end(), [](const Mode& a, const Mode& b) {
+      return a.frequency_hz != b.frequency_hz ? a.frequency_hz < b.frequency_hz
+                                              : std::abs(a.lambda) < std::abs(b.lambda);
+    });
+    // The count is of the modes that are not overdamped roots: keep those up to the
+    // `count`-th such mode.
+    int counted = 0;
+    size_t keep = 0;
+    while (keep < res.modes.size() && counted < count) counted += !res.modes[keep++].overdamped();
+    const int overdamped = static_cast<int>(keep) - counted;
+    if (counted < count && overdamped > 0 && nev < 2 * n - 2) {
+      nev = std::min<Eigen::Index>(2 * n - 2, nev + overdamped);
+      continue;
+    }
+    res.modes.resize(keep);
+    break;
   }
-  for (const Eigen::VectorXd& x : free) add(0.0, x.cast<std::complex<double>>());
-  std::sort(res.modes.begin(), res.modes.end(),
-            [](const Mode& a, const Mode& b) { return a.frequency_hz < b.frequency_hz; });
-  if (static_cast<int>(res.modes.size()) > count) res.modes.resize(count);
   // Energies and types of the modes kept: rigid where the strain energy is below 1% of the
   // potential energy.
   Eigen::MatrixXcd shapes(n, static_cast<Eigen::Index>(res.modes.size()));
@@ -339,7 +394,8 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
   for (size_t i = 0; i < res.modes.size(); ++i) {
     Mode& m = res.modes[i];
     m.energy = split(m.shape);
-    if (m.type.empty()) m.type = strain(i) < 0.01 * potential(i) ? "rigid" : TypeOf(m.energy);
+    m.type = TypeOf(m.energy);
+    m.rigid = m.rigid || strain(i) < 0.01 * potential(i);
   }
   res.M = lin.M;
   res.K = lin.K;

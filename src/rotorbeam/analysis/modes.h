@@ -6,7 +6,9 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <complex>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotorbeam/mbs/model.h"
@@ -17,26 +19,46 @@ struct EnergyFractions {
   double flap = 0, lag = 0, torsion = 0, axial = 0;
 };
 
+/// The direction of motion with the largest share of a mode's kinetic energy.
+enum class ModeType { flap, lag, torsion, axial };
+/// "flap", "lag", "torsion", "axial".
+const char* ToString(ModeType type);
+/// The type of that name; nothing for any other text.
+std::optional<ModeType> ModeTypeFromString(std::string_view name);
+/// The largest of the four fractions.
+ModeType TypeOf(const EnergyFractions& f);
+
 struct Mode {
   std::complex<double> lambda;  ///< eigenvalue [1/s]
   double frequency_hz = 0;      ///< |Im lambda| / (2 pi)
-  double damping_ratio = 0;     ///< -Re lambda / |lambda|
+  double damping_ratio = 0;     ///< -Re lambda / |lambda| (1 for a decaying real root)
   EnergyFractions energy;
-  std::string type;             ///< flap | lag | torsion | axial | rigid
+  ModeType type = ModeType::flap;  ///< the largest energy fraction's direction
+  /// The blade's strain energy under 1% of the mode's potential energy: a hinge mode of a
+  /// stiff blade, or a free hinge's motion at lambda = 0.
+  bool rigid = false;
   Eigen::VectorXcd shape;       ///< free DOFs; largest nodal translation or rotation = 1
   int blade = 0;                ///< which blade of the rotor
+  /// Re lambda [1/s]: the decay rate (negative) or growth rate of the mode.
+  double real_part() const { return lambda.real(); }
+  /// A real root (an overdamped motion, e.g. a lag hinge behind a strong damper): it decays
+  /// (or grows) without oscillating.
+  bool overdamped() const { return lambda.imag() == 0.0 && lambda.real() != 0.0; }
 };
 
 struct ModesResult {
   bool ok = false;
   std::string message;
-  std::vector<Mode> modes;  ///< sorted by frequency
+  /// Sorted by frequency, then by |lambda|: the `count` lowest modes that oscillate or are
+  /// free motions (lambda = 0), and besides them the overdamped roots found among them,
+  /// which do not count.
+  std::vector<Mode> modes;
   Eigen::SparseMatrix<double> M;  ///< the mass matrix of the linearization (for MAC)
   Eigen::SparseMatrix<double> K;  ///< its tangent stiffness (a sweep's next Newton start)
 };
 
-/// Frequencies [Hz] of the modes of one type, lowest first.
-std::vector<double> FrequenciesOfType(const ModesResult& modes, const std::string& type);
+/// Frequencies [Hz] of the modes of one type, lowest first (overdamped roots left out).
+std::vector<double> FrequenciesOfType(const ModesResult& modes, ModeType type);
 
 /// The directions in which mode shapes and energies are split, at element e (FFR): along the
 /// element axis, in the rotor plane across it (lag), and normal to both (flap).
@@ -46,7 +68,7 @@ struct SpanBasis {
 SpanBasis SpanBasisAt(const Model& model, int element);
 
 /// The `count` lowest modes of blade `blade` about its equilibrium q at rotor speed omega
-/// [rad/s].
+/// [rad/s] that oscillate or are free motions, with the overdamped roots among them.
 ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omega, int count,
                        int blade = 0);
 

@@ -40,7 +40,10 @@ nlohmann::json ToJson(const EquilibriumSummary& eq, const ModesResult& modes) {
          {"frequency_per_rev",
           rev_hz > 0 ? nlohmann::json(m.frequency_hz / rev_hz) : nlohmann::json(nullptr)},
          {"damping_ratio", m.damping_ratio},
-         {"type", m.type},
+         {"real_part", m.real_part()},
+         {"overdamped", m.overdamped()},
+         {"type", ToString(m.type)},
+         {"rigid", m.rigid},
          {"blade", m.blade + 1},
          {"energy_fractions", Fractions(m.energy)}});
   }
@@ -59,10 +62,13 @@ nlohmann::json BranchJson(const CampbellResult& c, const CampbellBranch& b) {
     fractions.push_back(Fractions(b.energy[k]));
   }
   return {{"label", b.label},
-          {"type", b.type},
+          {"type", ToString(b.type)},
+          {"rigid", b.rigid},
           {"frequency_hz", b.frequency_hz},
           {"frequency_per_rev", per_rev},
           {"damping_ratio", b.damping_ratio},
+          {"real_part", b.real_part},
+          {"overdamped", b.overdamped},
           {"energy_fractions", fractions}};
 }
 

@@ -16,8 +16,9 @@ nlohmann::json ToJson(const EquilibriumSummary& s);
 /// `modes`: {"omega", "equilibrium", "modes": [...]}; per rev uses omega (0 at rest: null).
 nlohmann::json ToJson(const EquilibriumSummary& eq, const ModesResult& modes);
 
-/// `campbell`: {"omega": [..], "modes": [{"label", "type", "frequency_hz", "damping_ratio",
-/// "frequency_per_rev", "energy_fractions"}, ...], "completed", "interrupted"} (a sweep stopped
+/// `campbell`: {"omega": [..], "modes": [{"label", "type", "rigid", "frequency_hz",
+/// "damping_ratio", "real_part", "overdamped", "frequency_per_rev", "energy_fractions"}, ...],
+/// "completed", "interrupted"} (a sweep stopped
 /// by Ctrl-C: the speeds completed, "completed": false).
 nlohmann::json ToJson(const CampbellResult& c);
 

@@ -40,7 +40,7 @@ std::string ModeShapesCsv(const Model& model, const ModesResult& modes) {
         r = m.shape.segment<3>(o + 3).real();
       }
       out += fmt::format("{},{:.8g},{},{:.8g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", k + 1,
-                         m.frequency_hz, m.type, model.node_s[i], b.axial.dot(t), b.lag.dot(t),
+                         m.frequency_hz, ToString(m.type), model.node_s[i], b.axial.dot(t), b.lag.dot(t),
                          b.flap.dot(t), b.axial.dot(r), b.lag.dot(r), b.flap.dot(r));
     }
   }

@@ -126,7 +126,7 @@ TEST(BModesImport, Test01AsWrittenIsWithinTheSamplingDifference) {
   const char* types[] = {"flap", "lag", "flap", "lag", "flap", "torsion"};
   for (int n = 0; n < 6; ++n) {
     EXPECT_NEAR(modes.modes[n].frequency_hz, bmodes[n], 0.06 * bmodes[n]) << "mode " << n + 1;
-    EXPECT_EQ(modes.modes[n].type, types[n]) << "mode " << n + 1;
+    EXPECT_STREQ(ToString(modes.modes[n].type), types[n]) << "mode " << n + 1;
   }
   // The YAML text holds every value: it models the same blade as the case in memory.
   const std::vector<double> a = UndampedFrequencies(BuildModel(direct), direct.rotor.omega);
@@ -184,13 +184,13 @@ struct UniformBlade {
 };
 
 // Frequencies [Hz] of the modes of one type among the 16 lowest; at least one.
-std::vector<double> OfType(const Case& c, const std::string& type, double omega) {
+std::vector<double> OfType(const Case& c, ModeType type, double omega) {
   const Model m = BuildModel(c);
   const EquilibriumResult eq = SolveEquilibrium(m, omega);
   EXPECT_TRUE(eq.converged);
   std::vector<double> f = FrequenciesOfType(SolveModes(m, eq.q, omega, 16), type);
   if (f.empty()) {
-    ADD_FAILURE() << "no " << type << " mode among the 16 lowest";
+    ADD_FAILURE() << "no " << ToString(type) << " mode among the 16 lowest";
     f.push_back(std::nan(""));
   }
   return f;
@@ -205,7 +205,7 @@ TEST(BModesImport, UniformRotatingBladeReproducesThePublishedTable) {
     u.rot_rpm = row.lambda * 30 / std::numbers::pi;
     const Case c = u.MakeCase();
     ASSERT_NEAR(c.rotor.omega, row.lambda, 1e-12 * row.lambda);
-    const std::vector<double> f = OfType(c, "flap", c.rotor.omega);
+    const std::vector<double> f = OfType(c, ModeType::flap, c.rotor.omega);
     ASSERT_GE(f.size(), 3u);
     for (int n = 0; n < 3; ++n) {
       EXPECT_NEAR(kTwoPi * f[n], row.omega_bar[n], 1e-4 * row.omega_bar[n])
@@ -221,7 +221,7 @@ TEST(BModesImport, RotorSpeedMultiplierIsHonoured) {
   u.rpm_mult = 2;
   const Case c = u.MakeCase();
   EXPECT_NEAR(c.rotor.omega, 6.0, 1e-12);
-  EXPECT_NEAR(kTwoPi * OfType(c, "flap", c.rotor.omega)[0], kRotatingCantileverFlap[6].omega_bar[0],
+  EXPECT_NEAR(kTwoPi * OfType(c, ModeType::flap, c.rotor.omega)[0], kRotatingCantileverFlap[6].omega_bar[0],
               1e-4 * kRotatingCantileverFlap[6].omega_bar[0]);
 }
 
@@ -234,18 +234,21 @@ TEST(BModesImport, PropertyMultipliersScaleTheirFrequencies) {
   base.axial_stff = 1e3;
   struct Check {
     int mult;
-    const char* type;
+    ModeType type;
     double ratio;
   };
-  const Check checks[] = {{0, "flap", 1 / std::sqrt(2.0)}, {1, "torsion", std::sqrt(2.0 / 3.0)},
-                          {2, "torsion", std::sqrt(2.0 / 3.0)}, {3, "flap", std::sqrt(2.0)},
-                          {4, "lag", std::sqrt(2.0)},      {5, "torsion", std::sqrt(2.0)},
-                          {6, "axial", std::sqrt(2.0)}};
+  const Check checks[] = {{0, ModeType::flap, 1 / std::sqrt(2.0)},
+                          {1, ModeType::torsion, std::sqrt(2.0 / 3.0)},
+                          {2, ModeType::torsion, std::sqrt(2.0 / 3.0)},
+                          {3, ModeType::flap, std::sqrt(2.0)},
+                          {4, ModeType::lag, std::sqrt(2.0)},
+                          {5, ModeType::torsion, std::sqrt(2.0)},
+                          {6, ModeType::axial, std::sqrt(2.0)}};
   for (const Check& k : checks) {
     // Torsion among the lowest modes needs a polar inertia; bending needs none (rotary inertia
     // would not scale with sec_mass_mult).
     UniformBlade b = base;
-    if (std::string(k.type) == "torsion") {  // 2.2 Hz
+    if (k.type == ModeType::torsion) {  // 2.2 Hz
       b.flp_iner = b.edge_iner = 0.01;
       b.tor_stff = 4;
     }
@@ -253,7 +256,7 @@ TEST(BModesImport, PropertyMultipliersScaleTheirFrequencies) {
     u.mults[k.mult] = 2;
     const double f0 = OfType(b.MakeCase(), k.type, 0)[0];
     const double f1 = OfType(u.MakeCase(), k.type, 0)[0];
-    EXPECT_NEAR(f1 / f0, k.ratio, 1e-6) << "multiplier " << k.mult << " (" << k.type << ")";
+    EXPECT_NEAR(f1 / f0, k.ratio, 1e-6) << "multiplier " << k.mult << " (" << ToString(k.type) << ")";
   }
 }
 
@@ -290,7 +293,7 @@ TEST(BModesImport, TipMassIsHonoured) {
   double lo = 0.5, hi = 1.875;
   for (int i = 0; i < 200; ++i) (g(lo) * g(0.5 * (lo + hi)) <= 0 ? hi : lo) = 0.5 * (lo + hi);
   const double expected = lo * lo / kTwoPi;  // L = m = EI = 1
-  EXPECT_NEAR(OfType(u.MakeCase(), "flap", 0)[0], expected, 1e-5 * expected);
+  EXPECT_NEAR(OfType(u.MakeCase(), ModeType::flap, 0)[0], expected, 1e-5 * expected);
 }
 
 // The tip body's inertia becomes point masses with its mass, c.m. and inertia tensor; its
@@ -354,9 +357,9 @@ TEST(BModesImport, PitchIsHonouredWithTheSignOfTheTwist) {
   u.edge_stff = 4;
   u.str_tw = u.tw_iner = 10;
   u.bl_thp = -10;
-  EXPECT_NEAR(OfType(u.MakeCase(), "flap", 0)[0], eb * std::sqrt(u.flp_stff), 1e-5 * eb);
+  EXPECT_NEAR(OfType(u.MakeCase(), ModeType::flap, 0)[0], eb * std::sqrt(u.flp_stff), 1e-5 * eb);
   u.bl_thp = 80;
-  EXPECT_NEAR(OfType(u.MakeCase(), "flap", 0)[0], eb * std::sqrt(u.edge_stff), 1e-5 * eb);
+  EXPECT_NEAR(OfType(u.MakeCase(), ModeType::flap, 0)[0], eb * std::sqrt(u.edge_stff), 1e-5 * eb);
   EXPECT_EQ(u.MakeCase().root[2].angle_deg, -80.0);
 }
 
