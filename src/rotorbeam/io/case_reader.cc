@@ -1,4 +1,4 @@
-// Case reader: YAML text -> validated Case (SPEC.md "Case file" and "Bad input").
+// Case reader: YAML text -> validated Case (docs/case-file.md).
 //
 // Every check a user can fail throws InputError(file, key path, what was expected, line,
 // column). Key paths look like `blade.sections[3].GJ` (list indices 0-based); line and column
@@ -61,7 +61,7 @@ constexpr std::size_t kMaxMeshNodes = 2001;
 constexpr std::size_t kMaxProfilePoints = 10000;
 constexpr int kMaxElements = 2000;
 constexpr int kMaxBlades = 64;
-// The largest magnitude of any number of a case in its SI unit (README "Case file"). No real
+// The largest magnitude of any number of a case in its SI unit (docs/case-file.md). No real
 // blade comes near: the stiffest section quantity, EA of a solid steel bar of 1 m^2, is 2e11 N;
 // quasi-rigid idealizations use 1e12 (cases/propeller_moment.yaml); lengths, masses, times and
 // loads of a rotor are far smaller. Past 1e15 a stiffness outweighs one of 1 by more than
@@ -75,6 +75,48 @@ constexpr double kArcLengthTol = 1e-9;       // of the axis length: s at the axi
 constexpr double kSymmetryTol = 1e-9;        // of max |entry| of a rigid-body inertia
 constexpr double kSemiDefiniteTol = 1e-12;   // of max |entry|, smallest inertia eigenvalue
 constexpr double kTurnBackTol = 1e-12;       // cosine of the angle between axis segments
+
+// The keys of each map of a case, by the map's key path as messages print it (list items as
+// `[i]`). The reader's unknown-key checks and AcceptedCaseKeys() use these lists alone; where a
+// map's type or kind is known (omega_profile, root steps, time functions, structural damping),
+// its keys are checked further against a subset.
+using Keys = std::vector<std::string_view>;
+const Keys kCaseKeys = {"name", "rotor", "root", "blade", "model"};
+const Keys kRotorKeys = {"omega", "blades", "gravity", "omega_profile"};
+const Keys kOmegaProfileKeys = {"type", "omega", "duration", "points"};
+const Keys kRootStepKeys = {"offset",      "hinge",  "stiffness", "damping",
+                            "neutral_deg", "rotate", "angle_deg", "rigid_body"};
+const Keys kRigidBodyKeys = {"mass", "cg", "inertia"};
+const Keys kBladeKeys = {"axis", "sections", "sections_file", "point_masses", "loads", "mesh"};
+const Keys kAxisPointKeys = {"x", "y", "z", "twist_deg"};
+const Keys kSectionKeys = {"s",  "I00", "I10",     "I01",    "I20",      "I02",
+                           "I11", "EA", "EI_flap", "EI_lag", "EI_cross", "GJ",
+                           "tension_center", "shear_center", "EA_polar", "GA"};
+const Keys kPointMassKeys = {"s", "mass", "offset"};
+const Keys kLoadKeys = {"s", "force", "moment", "time"};
+const Keys kTimeFunctionKeys = {"type", "start", "duration", "points"};
+const Keys kMeshKeys = {"elements", "nodes_s"};
+const Keys kModelKeys = {"shape_functions", "geometric_stiffness", "structural_damping"};
+const Keys kStructuralDampingKeys = {"type", "beta", "ratios"};
+
+struct KeyTable {
+  std::string_view path;  // of the map
+  const Keys* keys;
+};
+const std::array<KeyTable, 14> kKeyTables = {{{"", &kCaseKeys},
+                                              {"rotor", &kRotorKeys},
+                                              {"rotor.omega_profile", &kOmegaProfileKeys},
+                                              {"root[i]", &kRootStepKeys},
+                                              {"root[i].rigid_body", &kRigidBodyKeys},
+                                              {"blade", &kBladeKeys},
+                                              {"blade.axis[i]", &kAxisPointKeys},
+                                              {"blade.sections[i]", &kSectionKeys},
+                                              {"blade.point_masses[i]", &kPointMassKeys},
+                                              {"blade.loads[i]", &kLoadKeys},
+                                              {"blade.loads[i].time", &kTimeFunctionKeys},
+                                              {"blade.mesh", &kMeshKeys},
+                                              {"model", &kModelKeys},
+                                              {"model.structural_damping", &kStructuralDampingKeys}}};
 
 constexpr std::string_view kFloatTag = "tag:yaml.org,2002:float";
 constexpr std::string_view kIntTag = "tag:yaml.org,2002:int";
@@ -577,7 +619,7 @@ Case Reader::ReadCase(const std::string& yaml) const {
                      kMaxFileBytes >> 20));
   }
   // yaml-cpp 0.7's LoadAll loops forever, allocating, on a stray ',' at document level
-  // (yaml-cpp issue #1040, fixed upstream by PR #1319). So the documents are counted with at
+  // (a yaml-cpp 0.7 bug, fixed upstream). So the documents are counted with at
   // most two parser calls, which also check the size limits, and only then is the first one
   // loaded.
   YAML::Node document;
@@ -602,7 +644,7 @@ Case Reader::ReadCase(const std::string& yaml) const {
   } catch (const YAML::Exception& e) {
     Fail(e.mark, "", fmt::format("YAML syntax error: {}", e.msg));
   }
-  const Map top(*this, document, "", {"name", "rotor", "root", "blade", "model"},
+  const Map top(*this, document, "", kCaseKeys,
                 "a case (a map with the keys name, rotor, root, blade, model)");
   Case c;
   c.source = file_;
@@ -615,7 +657,7 @@ Case Reader::ReadCase(const std::string& yaml) const {
 }
 
 Rotor Reader::ReadRotor(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path, {"omega", "blades", "gravity", "omega_profile"},
+  const Map m(*this, node, path, kRotorKeys,
               "a map with the keys omega, blades, gravity, omega_profile");
   Rotor rotor;
   rotor.omega = ReadNumber(m.Required("omega"), m.Path("omega"), Bound::non_negative);
@@ -630,7 +672,7 @@ Rotor Reader::ReadRotor(const YAML::Node& node, const std::string& path) const {
 }
 
 OmegaProfile Reader::ReadOmegaProfile(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path, {"type", "omega", "duration", "points"},
+  const Map m(*this, node, path, kOmegaProfileKeys,
               "a map with the keys type and omega, duration (smooth_ramp) or points (table)");
   OmegaProfile profile;
   profile.type = ReadEnum<OmegaProfile::Type>(
@@ -688,9 +730,7 @@ std::vector<RootStep> Reader::ReadRoot(const YAML::Node& node, const std::string
 
 RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) const {
   static const std::vector<std::string_view> kKinds = {"offset", "hinge", "rotate", "rigid_body"};
-  const Map m(*this, node, path,
-              {"offset", "hinge", "stiffness", "damping", "neutral_deg", "rotate", "angle_deg",
-               "rigid_body"},
+  const Map m(*this, node, path, kRootStepKeys,
               "a root step (a map with one of the keys offset, hinge, rotate, rigid_body)");
   const Map::Entry* kind = nullptr;
   for (const Map::Entry& entry : m.entries()) {
@@ -750,7 +790,7 @@ RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) c
 }
 
 RigidBodySpec Reader::ReadRigidBody(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path, {"mass", "cg", "inertia"},
+  const Map m(*this, node, path, kRigidBodyKeys,
               "a rigid body (a map with the keys mass, cg, inertia)");
   RigidBodySpec body;
   body.mass = ReadNumber(m.Required("mass"), m.Path("mass"), Bound::positive);
@@ -802,8 +842,7 @@ RigidBodySpec Reader::ReadRigidBody(const YAML::Node& node, const std::string& p
 }
 
 BladeSpec Reader::ReadBlade(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path,
-              {"axis", "sections", "sections_file", "point_masses", "loads", "mesh"},
+  const Map m(*this, node, path, kBladeKeys,
               "a map with the keys axis, sections (or sections_file), point_masses, loads, mesh");
   BladeSpec blade;
   const double length = ReadAxis(m.Required("axis"), m.Path("axis"), &blade.axis);
@@ -828,7 +867,7 @@ double Reader::ReadAxis(const YAML::Node& node, const std::string& path,
   CheckList(node, path, 2, kMaxAxisPoints, "axis points");
   axis->reserve(node.size());
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const Map m(*this, node[i], Index(path, i), {"x", "y", "z", "twist_deg"},
+    const Map m(*this, node[i], Index(path, i), kAxisPointKeys,
                 "an axis point (a map with the keys x, y, z, twist_deg)");
     AxisPoint point;
     point.position = {ReadNumber(m.Required("x"), m.Path("x"), Bound::any),
@@ -911,9 +950,7 @@ std::vector<SectionStation> Reader::ReadSectionsFile(const YAML::Node& node,
 }
 
 SectionStation Reader::ReadSection(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path,
-              {"s", "I00", "I10", "I01", "I20", "I02", "I11", "EA", "EI_flap", "EI_lag", "EI_cross",
-               "GJ", "tension_center", "shear_center", "EA_polar", "GA"},
+  const Map m(*this, node, path, kSectionKeys,
               "a section station (a map with the keys s, I00, EA, EI_flap, EI_lag, GJ, ...)");
   const auto optional = [&](std::string_view key, Bound bound) {
     const YAML::Node* n = m.Find(key);
@@ -1053,7 +1090,7 @@ std::vector<PointMass> Reader::ReadPointMasses(const YAML::Node& node, const std
   std::vector<PointMass> masses;
   masses.reserve(node.size());
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const Map m(*this, node[i], Index(path, i), {"s", "mass", "offset"},
+    const Map m(*this, node[i], Index(path, i), kPointMassKeys,
                 "a point mass (a map with the keys s, mass, offset)");
     PointMass pm;
     pm.s = ReadArcLength(m.Required("s"), m.Path("s"), length);
@@ -1065,7 +1102,7 @@ std::vector<PointMass> Reader::ReadPointMasses(const YAML::Node& node, const std
 }
 
 MeshSpec Reader::ReadMesh(const YAML::Node& node, const std::string& path, double length) const {
-  const Map m(*this, node, path, {"elements", "nodes_s"},
+  const Map m(*this, node, path, kMeshKeys,
               "a mesh (a map with the key elements or nodes_s)");
   const YAML::Node* elements = m.Find("elements");
   const YAML::Node* nodes = m.Find("nodes_s");
@@ -1111,7 +1148,7 @@ std::vector<ExternalLoad> Reader::ReadLoads(const YAML::Node& node, const std::s
   std::vector<ExternalLoad> loads;
   loads.reserve(node.size());
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const Map m(*this, node[i], Index(path, i), {"s", "force", "moment", "time"},
+    const Map m(*this, node[i], Index(path, i), kLoadKeys,
                 "a load (a map with the keys s, force, moment, time)");
     ExternalLoad load;
     load.s = ReadArcLength(m.Required("s"), m.Path("s"), length);
@@ -1124,7 +1161,7 @@ std::vector<ExternalLoad> Reader::ReadLoads(const YAML::Node& node, const std::s
 }
 
 TimeFunction Reader::ReadTimeFunction(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path, {"type", "start", "duration", "points"},
+  const Map m(*this, node, path, kTimeFunctionKeys,
               "a time function (a map with the key type and start, duration or points)");
   TimeFunction f;
   f.type = ReadEnum<TimeFunction::Type>(m.Required("type"), m.Path("type"),
@@ -1176,7 +1213,7 @@ TimeFunction Reader::ReadTimeFunction(const YAML::Node& node, const std::string&
 
 StructuralDampingSpec Reader::ReadStructuralDamping(const YAML::Node& node,
                                                     const std::string& path) const {
-  const Map m(*this, node, path, {"type", "beta", "ratios"},
+  const Map m(*this, node, path, kStructuralDampingKeys,
               "a map with the keys type and beta (stiffness_proportional) or ratios (modal)");
   StructuralDampingSpec d;
   d.type = ReadEnum<StructuralDampingSpec::Type>(
@@ -1214,7 +1251,7 @@ StructuralDampingSpec Reader::ReadStructuralDamping(const YAML::Node& node,
 }
 
 ModelOptions Reader::ReadModel(const YAML::Node& node, const std::string& path) const {
-  const Map m(*this, node, path, {"shape_functions", "geometric_stiffness", "structural_damping"},
+  const Map m(*this, node, path, kModelKeys,
               "a map with the keys shape_functions, geometric_stiffness, structural_damping");
   ModelOptions model;
   if (const YAML::Node* n = m.Find("shape_functions")) {
@@ -1254,6 +1291,17 @@ Case ReadCaseFile(const std::string& path) {
   }
   if (in.bad()) throw InputError(path, "", "cannot read the case file: read error");
   return ReadCaseString(text, path);
+}
+
+std::vector<std::string> AcceptedCaseKeys() {
+  std::vector<std::string> paths;
+  for (const KeyTable& table : kKeyTables) {
+    for (std::string_view key : *table.keys) {
+      paths.push_back(table.path.empty() ? std::string(key)
+                                         : fmt::format("{}.{}", table.path, key));
+    }
+  }
+  return paths;
 }
 
 Case ReadCaseString(const std::string& yaml, const std::string& source) {

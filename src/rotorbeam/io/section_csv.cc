@@ -15,7 +15,7 @@ namespace {
 constexpr std::array<std::string_view, 13> kScalars = {
     "s", "I00", "I10", "I01", "I20", "I02", "I11", "EA", "EI_flap", "EI_lag", "EI_cross", "GJ",
     "EA_polar"};
-// Two-component keys of SPEC.md and their column names.
+// Two-component section keys, a column per component: KEY_xi, KEY_eta.
 constexpr std::array<std::string_view, 3> kVectors = {"tension_center", "shear_center", "GA"};
 
 std::string Trim(std::string_view t) {
@@ -47,6 +47,15 @@ bool NumberLike(const std::string& f) {
 
 }  // namespace
 
+std::vector<std::string> SectionCsvColumns() {
+  std::vector<std::string> columns(kScalars.begin(), kScalars.end());
+  for (std::string_view v : kVectors) {
+    columns.push_back(std::string(v) + "_xi");
+    columns.push_back(std::string(v) + "_eta");
+  }
+  return columns;
+}
+
 std::string SectionCsvToYaml(const std::string& csv, const std::string& csv_path,
                              const std::string& key_path) {
   std::istringstream in(csv);
@@ -63,14 +72,11 @@ std::string SectionCsvToYaml(const std::string& csv, const std::string& csv_path
     const std::vector<std::string> fields = Split(t);
     if (columns.empty()) {  // the header
       for (const std::string& f : fields) {
-        bool known = std::find(kScalars.begin(), kScalars.end(), f) != kScalars.end();
-        for (std::string_view v : kVectors)
-          known |= f == std::string(v) + "_xi" || f == std::string(v) + "_eta";
-        if (!known) {
+        const std::vector<std::string> known = SectionCsvColumns();
+        if (std::find(known.begin(), known.end(), f) == known.end()) {
           throw InputError(csv_path, key_path, fmt::format(
-              "unknown column '{}' in the header (expected section keys: s, I00, I10, I01, "
-              "I20, I02, I11, EA, EI_flap, EI_lag, EI_cross, GJ, EA_polar, tension_center_xi, "
-              "tension_center_eta, shear_center_xi, shear_center_eta, GA_xi, GA_eta)", f),
+              "unknown column '{}' in the header (expected section keys: {})", f,
+              fmt::join(known, ", ")),
               number, 1);
         }
         if (std::find(columns.begin(), columns.end(), f) != columns.end()) {
