@@ -27,7 +27,7 @@ if(ROTORBEAM_TESTS)
                         rotorbeam_io fmt::fmt)
   rotorbeam_warnings(verification_report)
   add_test(NAME verification_table
-           COMMAND verification_report --check ${PROJECT_SOURCE_DIR}/README.md)
+           COMMAND verification_report --check ${PROJECT_SOURCE_DIR}/docs/verification.md)
   set_tests_properties(verification_table PROPERTIES
                        ENVIRONMENT "ROTORBEAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()

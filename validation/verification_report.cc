@@ -1,5 +1,5 @@
-// The README's verification table, regenerated: each row runs rotorbeam on a case with an
-// independent reference (analytic formula, published table) and states the error and the
+// The verification table of docs/verification.md, regenerated: each row runs rotorbeam on a
+// case with an independent reference (analytic formula, published table) and states the error and the
 // tolerance it is held to. `--check FILE` compares with the table between the markers in
 // FILE (a CTest test), `--update FILE` rewrites it; both fail if a row is out of tolerance.
 
@@ -184,7 +184,7 @@ void Uh60aFanPlot(std::vector<Row>* rows) {
       content += fmt::format(", {:.0f}% {}", 100 * shares[1].first, shares[1].second);
     const std::string& label = fan.labels[i];
     rows->push_back({fmt::format("UH-60A at 100%, {} [Hz]; ours {}{}", label, content,
-                                 label == "l1" ? " (issue 5's 3% not met)" : ""),
+                                 label == "l1" ? " (the 3% criterion not met)" : ""),
                      "Bowen-Davies 2015 fan plot, digitized", published[i],
                      ours[i].frequency_hz, testing::Uh60aCriterion(label), false});
   }
