@@ -1,5 +1,5 @@
 #pragma once
-// The CLI's commands (SPEC.md "Command line"). Each returns the process exit status;
+// The CLI's commands (docs/cli.md). Each returns the process exit status;
 // bad input throws InputError (exit 2), a failed computation returns 1.
 
 #include <optional>
@@ -30,7 +30,7 @@ struct CampbellOptions {
   std::string reference;          ///< --reference FILE: points drawn on the picture
 };
 
-/// `sweep` options (README "sweep"): exactly one of pitch and omega_range.
+/// `sweep` options (docs/cli.md, "sweep"): exactly one of pitch and omega_range.
 struct SweepOptions {
   std::string pitch;              ///< --pitch START:STOP:COUNT, collective pitch [deg]
   std::string omega_range;        ///< --omega-range START:STOP:COUNT [rad/s]
@@ -38,7 +38,7 @@ struct SweepOptions {
   bool overlay_shape_functions = false;  ///< also sweep with the other S, overlaid
 };
 
-/// `simulate` options (SPEC.md: --t-end, --dt, --from).
+/// `simulate` options (docs/cli.md, "simulate").
 struct SimulateOptions {
   double t_end = 1.0;          ///< [s]
   double dt = 1e-3;            ///< output interval [s]

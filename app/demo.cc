@@ -74,7 +74,7 @@ int RunDemo(const AnalysisOptions& opt) {
                      "9.10", com.f_rest_hz, "18.33", com.f_omega_hz);
   out += "\nThe paper's VAST-BAM values (9.37, 18.33 Hz, -0.74 deg) also hold a tension-torsion\n"
          "stiffening that the analytic model and this case leave out; calibrated to the 9.37 Hz,\n"
-         "it gives 18.26 Hz and -0.741 deg here (README, 'The paper's section 3.1').\n";
+         "it gives 18.26 Hz and -0.741 deg here (docs/verification.md, 'The paper's section 3.1').\n";
   // The Campbell diagram of the torsion branch, both shape-function choices (paper Table 3
   // as a curve over speed).
   AnalysisOptions sweep = opt;

@@ -1,6 +1,6 @@
 #pragma once
 // `rotorbeam import-bmodes MAIN.bmi [-o case.yaml]`: a BModes v3 blade as a rotorbeam case
-// (issue 6; the mapping in docs/bmodes.md).
+// (the mapping in docs/bmodes.md).
 
 #include <string>
 

@@ -1,4 +1,4 @@
-// rotorbeam: the command line (SPEC.md "Command line"). Thin: parse, dispatch, and map
+// rotorbeam: the command line (docs/cli.md). Thin: parse, dispatch, and map
 // errors to exit codes (2 bad input or usage, 1 failed computation).
 
 #include <CLI/CLI.hpp>

@@ -139,7 +139,7 @@ void BM_Modes(benchmark::State& state) {
   SetCounters(state, s.model);
 }
 
-// A 40-speed Campbell sweep, 0 to 40 rad/s, 8 branches (issue 4's benchmark): per speed the
+// A 40-speed Campbell sweep, 0 to 40 rad/s, 8 branches (docs/performance.md): per speed the
 // equilibrium from the previous ones and the modes about it.
 void BM_Campbell(benchmark::State& state) {
   const rotorbeam::Model model = MakeModel(static_cast<int>(state.range(0)));

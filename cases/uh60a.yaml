@@ -1,4 +1,4 @@
-# UH-60A main-rotor blade (issue 5, first increment): the Yeo property set of a DYMORE model
+# UH-60A main-rotor blade: the Yeo property set of a DYMORE model
 # (uh60a/yeo_sections.csv, written by uh60a/make_sections.py from uh60a/source/), the
 # built-in twist, and the quarter-chord line with its swept tip (beyond 0.93 R, 20 deg aft)
 # as the bent reference axis. R = 8.1787 m, nominal speed 27.0 rad/s, 4 blades.
@@ -6,7 +6,7 @@
 # Root chain: the elastomeric bearing as a coincident flap-lag-pitch hinge point at 0.381 m
 # (UH-60A hinge offset), then the spindle and cuff to the beam root at 0.81787 m, rigid.
 # The Yeo set starts at the beam root; the cuff's mass is in the Davis (1981) step-wise mass
-# table of the shared data (mass.dat): 47.92 kg/m from r = 0.3855 to 0.8255 m, 21.08 kg (with
+# table (mass.dat): 47.92 kg/m from r = 0.3855 to 0.8255 m, 21.08 kg (with
 # it the two sets agree: Davis outboard of 0.8255 m is 94.3 kg, the Yeo beam 95.9 kg). It is
 # the rigid body below: mass 21.0848 kg, c.g. at the segment's middle (0.2245 m outboard of
 # the hinge), inertia about the c.g. m L^2/12 = 0.3401 kg m^2 (L = 0.44 m) about the flap and
@@ -20,14 +20,14 @@
 # stiffness per length). Surrogates where the data has none:
 #  - lag damper: linear, 5.0e3 N m s/rad (a damping surrogate: it sets the lag hinge mode's
 #    damping ratio; it also stiffens the hinge at the second lag mode's frequency, which moves
-#    that mode by several per cent: README, "Verification", sensitivity to the surrogates);
+#    that mode by several per cent: docs/verification.md, sensitivity to the surrogates);
 #  - pitch link and swashplate: a torsion spring of 1.0e5 N m/rad on the pitch hinge;
 #  - no flap or lag spring (an articulated hub). The fan plot's lag hinge branch implies a
 #    lag restraint of about 6e3 N m/rad, for which no source gives a number; the one
 #    published UH-60A lag spring found, GenHel's 15060 ft lbf/rad = 2.04e4 N m/rad (Howlett,
 #    NASA CR-166309, 1981, as the J-GenHel reimplementation's H60_constants.jl has it), puts
 #    the branch 5-16% above the published one from 50% to 100% speed, so it is not used
-#    (README, "Verification"; validation/uh60a_test.cc).
+#    (docs/verification.md; validation/uh60a_test.cc).
 # Gravity is left out: the studies are in vacuo.
 name: uh60a
 rotor:

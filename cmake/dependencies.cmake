@@ -1,4 +1,4 @@
-# Third-party dependencies, all from Debian 12 packages (README "Dependencies").
+# Third-party dependencies, all from Debian 12 packages (README, "The two commands").
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

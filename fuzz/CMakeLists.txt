@@ -1,4 +1,4 @@
-# The case reader on arbitrary input (issue 7, fuzz/README.md). In every build: the replay of
+# The case reader on arbitrary input (fuzz/README.md). In every build: the replay of
 # the fuzz corpora and the size-limit tests. With -DROTORBEAM_FUZZ=ON (clang, see
 # cmake/fuzzing.cmake): the libFuzzer target.
 rotorbeam_test(fuzz_test SOURCES replay_test.cc limits_test.cc LIBS rotorbeam_io)

@@ -1,4 +1,4 @@
-// libFuzzer target for the case reader and the model builder (issue 7): every input either
+// libFuzzer target for the case reader and the model builder: every input either
 // is a case or is refused with an InputError. Any other exception escapes and aborts, which
 // libFuzzer reports as a crash, like the sanitizers' reports and its own timeouts and
 // out-of-memory stops.

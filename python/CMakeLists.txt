@@ -1,4 +1,4 @@
-# The Python package `rotorbeam` (issue 6): the pybind11 extension `rotorbeam._core` (thin
+# The Python package `rotorbeam` (docs/python.md): the pybind11 extension `rotorbeam._core` (thin
 # bindings of the library, python/bindings/) and the pure-Python modules (python/rotorbeam/).
 #
 # Build tree: ${CMAKE_CURRENT_BINARY_DIR}/rotorbeam/ holds _core and copies of the Python

@@ -1,7 +1,7 @@
-// SPEC.md "Section frame": a straight blade whose axis is entered swept (or coned) by an
+// docs/case-file.md, "Frames and signs": a straight blade whose axis is entered swept (or coned) by an
 // angle is the same structure as the straight blade behind a root `rotate: sweep` (or
 // `cone`) of that angle, and gives the same results: frequencies and elastic twist equal,
-// tip displacements equal once expressed in the same frame (issue 5), on a cantilevered and
+// tip displacements equal once expressed in the same frame, on a cantilevered and
 // on an articulated root.
 
 #include <gtest/gtest.h>
@@ -73,7 +73,7 @@ TEST(BentAxis, SweptAxisEqualsRootSweep) { Compare(RotateAxis::sweep, 12.0, RotZ
 
 TEST(BentAxis, ConedAxisEqualsRootCone) { Compare(RotateAxis::cone, 7.0, RotY(-7.0 * kDeg)); }
 
-// The same on the articulated blade (issue 5's hub): flap, lag and pitch hinges with
+// The same on the articulated blade (an articulated hub): flap, lag and pitch hinges with
 // springs, a lag damper and a rigid body ahead of the turn, structural damping, gravity (in
 // the hub frame, so that it loads both blades alike). Beside the frequencies, the damping
 // ratios, the hinge angles and the root loads of the equilibrium are the same; the root

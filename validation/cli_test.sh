@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The command line as users and outside test suites drive it (SPEC.md): every bad-input case
+# The command line as users and outside test suites drive it (docs/cli.md): every bad-input case
 # of bad_input/ exits 2 with a message naming the file and the key path, for `check` and for
 # the analysis commands, and writes no output file; usage errors exit 2; a failed
-# computation exits 1 and says why; results are complete JSON with the SPEC.md keys.
+# computation exits 1 and says why; results are complete JSON with the keys of docs/results.md.
 set -u
 exe=$1
 src=$2
@@ -75,7 +75,7 @@ if expect_exit 0 "campbell --max-iterations 40" "$exe" campbell "$src/cases/twis
   cmp -s "$work/cb40.json" "$work/cb.json" || fail "campbell --max-iterations 40 (the default) changed the result"
 fi
 
-# 4. Results: the SPEC.md keys, complete JSON.
+# 4. Results: the keys of docs/results.md, complete JSON.
 if expect_exit 0 "modes --json" "$exe" modes "$src/cases/propeller_moment.yaml" --json "$work/m.json" --quiet; then
   python3 - "$work/m.json" <<'PY' || fail "modes JSON keys"
 import json, sys
@@ -187,7 +187,7 @@ if expect_exit 0 "modes one blade, console" "$exe" modes "$src/cases/propeller_m
   grep -q '^ *# *f \[Hz\]' "$work/out" || fail "modes one blade: table header without blade column"
   grep '^ *# ' "$work/out" | grep -q 'blade' && fail "modes one blade: a blade column"
 fi
-# 8. simulate: JSON with the SPEC.md keys, a CSV time series with a header, no temporary file.
+# 8. simulate: JSON with the documented keys, a CSV time series with a header, no temporary file.
 if expect_exit 0 "simulate" "$exe" simulate "$src/cases/spin_up.yaml" --from undeformed \
     --t-end 0.5 --dt 0.05 --out "$work/sim" --json "$work/sim.json" --quiet; then
   python3 - "$work/sim.json" <<'PY' || fail "simulate: JSON"

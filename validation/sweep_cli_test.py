@@ -1,5 +1,5 @@
 """`rotorbeam sweep` and `rotorbeam campbell --reference` through the binary, as users drive
-them (README "sweep"): each point against an independent reference (separate `equilibrium`
+them (docs/cli.md, "sweep"): each point against an independent reference (separate `equilibrium`
 and `modes` runs of the case with the swept value written into it; the analytic propeller
 moment, eq. (17)), the JSON keys, the CSV header, the pictures' SVG ids, bad input (exit 2,
 the option named, nothing written), failed points (exit 1, marked, the rest kept).
@@ -29,7 +29,7 @@ passed = 0
 SAME_SOLUTION_REL = 1e-7
 K_PROPELLER = 1.0 / (0.4 / 1100.633 + 0.1 / 1.0e8)  # N m/rad, its torsion spring
 # Eq. (17) idealizes the propeller-moment case (a rigid cuboid on a massless spring); the
-# discretized case matches it to 6e-6 (README verification table); held to 1e-4.
+# discretized case matches it to 6e-6 (docs/verification.md); held to 1e-4.
 EQ17_REL = 1e-4
 
 
@@ -63,8 +63,8 @@ def read(name):
 
 
 def same_equilibrium(a, b, what, k_torsion=None):
-    """a, b: SPEC.md equilibrium objects of the same point; k_torsion [N m/rad]: the twist
-    tolerance is the residuals' twist on it instead of SAME_SOLUTION_REL."""
+    """a, b: equilibrium objects (docs/results.md) of the same point; k_torsion [N m/rad]: the
+    twist tolerance is the residuals' twist on it instead of SAME_SOLUTION_REL."""
     check(a["converged"] and b["converged"], f"{what}: converged")
     scale = max(1e-12, max(abs(x) for x in b["tip"]["displacement"]))
     for x, y in zip(a["tip"]["displacement"], b["tip"]["displacement"]):
@@ -141,7 +141,7 @@ for pitch, p in zip(pm["sweep"]["values"], pm["points"]):
     case = write_case(os.path.join(work, "pm_single.yaml"),
                       pm_text.replace("angle_deg: 1.0", f"angle_deg: {pitch}"))
     same_equilibrium(p, equilibrium_of(case), f"propeller_moment pitch {pitch}", K_PROPELLER)
-# the translational S: no propeller moment, no twist (README verification table)
+# the translational S: no propeller moment, no twist (docs/verification.md)
 with open(os.path.join(work, "pm", "sweep_translational.json"), encoding="utf-8") as f:
     tra = json.load(f)
 check(tra["sweep"]["shape_functions"] == "translational", "overlay run is translational")
@@ -219,8 +219,8 @@ for w, p in zip(tb["sweep"]["values"], tb["points"]):
     for a, b in zip(p["modes"], ref):
         check(close(a["frequency_hz"], b["frequency_hz"], 1e-6, 1e-9),
               f"omega {w}: mode {a['frequency_hz']} vs modes {b['frequency_hz']}")
-# the propeller-moment case's torsion frequency at 100 rad/s against eq. (19) (README table:
-# 18.1958 Hz), through --modes of a speed sweep
+# the propeller-moment case's torsion frequency at 100 rad/s against eq. (19)
+# (docs/verification.md: 18.1958 Hz), through --modes of a speed sweep
 code, out, err = run("sweep", os.path.join(CASES, "propeller_moment.yaml"), "--omega-range",
                      "50:100:2", "--modes", "1", "--json", os.path.join(work, "pmw.json"),
                      "--quiet")

@@ -1,7 +1,7 @@
-// The UH-60A case (issue 5) against the published fan plot at 100% speed, its mesh
+// The UH-60A case against the published fan plot at 100% speed, its mesh
 // convergence, and the sensitivity of its modes to the two hub surrogates (the pitch-link
 // spring and the lag damper) against simple estimates from the case's own data
-// (reference/uh60a.h). The README's "Verification" section has the numbers.
+// (reference/uh60a.h). docs/verification.md has the numbers.
 
 #include <gtest/gtest.h>
 
@@ -88,7 +88,7 @@ TEST(Uh60a, TrackedBranchesKeepTheirFrequencyOrderFrom30To100Percent) {
 // The one published UH-60A lag spring found, 15060 ft lbf/rad in GenHel (Howlett, NASA
 // CR-166309, 1981, as J-GenHel's H60_constants.jl has it: KLAG, "lag damper stiffness"),
 // would put our lag hinge mode above the fit by 16% at 50% speed, 9.5% at 70%, 6% at 90% and
-// 5% at 100% (README): it is not what the fan plot's model has, and the case has no lag
+// 5% at 100% (docs/verification.md): it is not what the fan plot's model has, and the case has no lag
 // spring.
 TEST(Uh60a, PublishedLagHingeBranchIsOurHingeWithASpringOfAbout6e3) {
   const FanPlotPoints l1 = ReadRawFanPlot(testing::Uh60aRawFanPlotPath()).at("l1");
@@ -123,8 +123,8 @@ TEST(Uh60a, PublishedLagHingeBranchIsOurHingeWithASpringOfAbout6e3) {
 }
 
 // Mesh convergence: 60 elements instead of 30 (every element halved; the nodes put at the
-// axis kinks stay) move each of the 7 lowest frequencies at 100% by less than 0.2% (issue 5).
-// At present the largest change is 0.09% (the torsion-dominated mode).
+// axis kinks stay) move each of the 7 lowest frequencies at 100% by less than 0.2%.
+// The largest change is 0.09% (the torsion-dominated mode).
 TEST(Uh60a, HalvingTheElementSizeChangesThe100PercentFrequenciesByUnder0p2Percent) {
   Case coarse = testing::Uh60aCase();
   ASSERT_EQ(coarse.blade.mesh.elements, 30);
@@ -143,7 +143,7 @@ TEST(Uh60a, HalvingTheElementSizeChangesThe100PercentFrequenciesByUnder0p2Percen
 // hinge (reference/uh60a.h): zeta = c / (2 sqrt(Omega^2 e S_x I)) proportional to c, and the
 // damped frequency f_n sqrt(1 - zeta^2). The elastic blade's lag hinge mode is not quite
 // rigid (2% of its energy axial, and lag bending): held to 3% in zeta and 2.5% in frequency
-// (at present -1.5..0% and -0.1..+1.8%, the largest at x2, zeta = 0.33).
+// (measured: -1.5..0% and -0.1..+1.8%, the largest at x2, zeta = 0.33).
 TEST(Uh60a, LagDamperMovesTheLagHingeModeAsARigidBladeOnItsHinge) {
   const Case base = testing::Uh60aCase();
   double zeta_nominal = 0;
@@ -165,7 +165,7 @@ TEST(Uh60a, LagDamperMovesTheLagHingeModeAsARigidBladeOnItsHinge) {
 // The pitch-link spring (1e5 N m/rad) at x0.5, x1, x2. With the flap-torsion coupling taken
 // out (testing::TorsionDecoupled: straight axis, c.g. on it) the torsion mode is a rod in
 // torsion on the spring with the propeller moment's stiffness (reference/uh60a.h, solved on
-// its own 400 linear elements): within 0.5% at rest and at 100% (at present within 0.03%;
+// its own 400 linear elements): within 0.5% at rest and at 100% (measured: within 0.03%;
 // what is left: the elastic twist of the equilibrium in cos(2 theta), the discretizations).
 // The case itself, where that mode mixes with the third flap mode near 20 Hz, has its most
 // torsional mode rising with the spring as well.

@@ -1,6 +1,6 @@
-# Finding: the reader summed the axis length with stableNorm (finite, 1e200), the model
-# builder with norm (the square overflows: inf, then NaN arc lengths, which tripped the
-# assertion in SectionTable::At). The reader now uses norm too and refuses it.
+# An axis whose length is finite with stableNorm (1e200) but overflows with norm (the square
+# is inf, then the arc lengths NaN, which would trip the assertion in SectionTable::At). The
+# reader and the model builder both use norm; the reader refuses it.
 rotor: {omega: 10.0}
 blade:
   axis: [{x: 0, y: 0, z: 0}, {x: 1.0e200, y: 0, z: 0}]

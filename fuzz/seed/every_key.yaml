@@ -1,4 +1,4 @@
-# Every key of SPEC.md "Case file" once, block style, but the hinge and rigid-body root
+# Every key of the case file (docs/case-file.md) once, block style, but the hinge and rigid-body root
 # steps (root_chain.yaml).
 name: every-key
 rotor:

@@ -1,5 +1,5 @@
 #pragma once
-// The pybind11 module rotorbeam._core: thin bindings of the library (DESIGN.md "python/"),
+// The pybind11 module rotorbeam._core: thin bindings of the library,
 // one registration function per part. No analysis logic here: every result comes from the
 // library's functions, every JSON from io/result_json.h and io/time_series.h.
 

@@ -29,7 +29,7 @@ InputError WithoutPosition(const InputError& e) {
   return InputError(e.file(), e.key_path(), expected);
 }
 
-// ---- Case -> the dict of its YAML schema (SPEC.md "Case file"): every value written out,
+// ---- Case -> the dict of its YAML schema (docs/case-file.md): every value written out,
 // so that case_from_dict(c.to_dict()) is the same case.
 
 py::list List(const Eigen::VectorXd& v) {
@@ -213,7 +213,7 @@ Case WithOverrides(const Case& c, std::optional<double> omega,
 
 void RegisterCase(py::module_& m) {
   py::class_<Case>(m, "Case",
-                   "A validated case: the data of one case file (SPEC.md \"Case file\").\n\n"
+                   "A validated case: the data of one case file (docs/case-file.md).\n\n"
                    "Made by load_case(path) or case_from_dict(d); the analyses take it as is\n"
                    "and apply their own overrides (omega=, shape_functions=) to a copy.")
       .def_readonly("name", &Case::name, "free-text name of the case")
@@ -249,7 +249,7 @@ void RegisterCase(py::module_& m) {
       });
 
   m.def("load_case", &ReadCaseFile, py::arg("path"),
-        "Reads and validates a case file (YAML, SPEC.md \"Case file\").\n\n"
+        "Reads and validates a case file (YAML, docs/case-file.md).\n\n"
         "Raises InputError (file, line:column, key path and what was expected) for a bad case.");
   m.def(
       "_case_from_yaml",

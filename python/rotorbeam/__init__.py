@@ -77,7 +77,7 @@ __all__ = [
 
 
 def case_from_dict(data, source="<dict>"):
-    """A validated Case from a dict of the case-file schema (SPEC.md "Case file").
+    """A validated Case from a dict of the case-file schema (docs/case-file.md).
 
     The dict is checked by the same reader as a YAML file: a bad value raises InputError
     whose message and ``key_path`` name the key (e.g. ``blade.sections[3].GJ``); ``file`` is

@@ -43,7 +43,7 @@ def test_equilibrium_equals_the_cli(path, kwargs, args, cli, tmp_path):
 
 
 def test_equilibrium_reproduces_eq_17(propeller):
-    # the README's verification row: -0.749891 deg at 1 deg pre-pitch, 100 rad/s
+    # the verification row (docs/verification.md): -0.749891 deg at 1 deg pre-pitch, 100 rad/s
     assert rotorbeam.equilibrium(propeller).tip_elastic_twist_deg == pytest.approx(-0.749891, abs=1e-6)
 
 

@@ -1,4 +1,4 @@
-"""Solver robustness over the operating envelope of every example case (issue 7): rotor
+"""Solver robustness over the operating envelope of every example case: rotor
 speed 0 to 1.5 x nominal, collective pitch -10 to 20 deg where the case has a pitch (a rigid
 pitch rotation or a pitch hinge's neutral angle), both shape-function choices; equilibrium
 and modes must succeed everywhere with finite, non-negative frequencies and damping ratios

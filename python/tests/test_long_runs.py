@@ -1,4 +1,4 @@
-"""Long runs of the command line (issue 7): `simulate` over 1000 revolutions and a Campbell sweep
+"""Long runs of the command line: `simulate` over 1000 revolutions and a Campbell sweep
 of 500 speeds keep their memory flat (peak RSS of the process at two run lengths), and Ctrl-C
 stops a Campbell sweep after the current speed, keeping the completed ones."""
 

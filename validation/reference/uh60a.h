@@ -1,5 +1,5 @@
 #pragma once
-// References for the UH-60A case (issue 5): the published fan plot, and two simple estimates
+// References for the UH-60A case: the published fan plot, and two simple estimates
 // computed from the case's data alone (not from rotorbeam's solvers), against which the
 // sensitivity to the hub surrogates is checked:
 //  - the lag hinge mode of the blade taken as rigid: a single-DOF oscillator about the lag

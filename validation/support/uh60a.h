@@ -35,9 +35,9 @@ inline std::string Uh60aRawFanPlotPath() {
   return SourceDir() + "/cases/uh60a/source/Fanplot_Bowen_Davies_Diss.csv";
 }
 
-/// Issue 5's criteria at 100% for a fan-plot branch (relative): flap and lag branches within
+/// The case's acceptance criteria at 100% for a fan-plot branch (relative): flap and lag branches within
 /// 3%, torsion within 10% (the torsion frequency depends on the pitch-link surrogate). l1,
-/// the lag hinge mode, is held to 7% only: the 3% is not met (README "Verification": the fan
+/// the lag hinge mode, is held to 7% only: the 3% is not met (docs/verification.md: the fan
 /// plot's model has a lag restraint of about 6e3 N m/rad that the data does not give, and
 /// the resampled 100% value is extrapolated past the last raw point).
 inline double Uh60aCriterion(const std::string& label) {

@@ -1,5 +1,5 @@
 #pragma once
-// Static equilibrium of the blade in the rotating frame (DESIGN.md "Analyses").
+// Static equilibrium of the blade in the rotating frame (docs/equations.md, "Analyses").
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>

@@ -1,5 +1,5 @@
 #pragma once
-// What users read off an equilibrium (SPEC.md `--json` "equilibrium").
+// What users read off an equilibrium (docs/results.md, "equilibrium").
 
 #include <Eigen/Core>
 #include <map>

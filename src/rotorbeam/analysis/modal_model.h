@@ -1,6 +1,6 @@
 #pragma once
 // A modal reduced model of the rotor about its equilibrium, for real-time use (`simulate
-// --model modal`; README "Performance"). Per blade, the linearization of R(z, z', z'', t) = 0
+// --model modal`; docs/performance.md). Per blade, the linearization of R(z, z', z'', t) = 0
 // (blade_system.h) about the equilibrium z_eq at the constant speed omega,
 //
 //   M dz'' + D dz' + K dz = -R(z_eq, 0, 0, t),                                       (1)

@@ -70,7 +70,7 @@ class StateSpaceShiftInvert {
 
 // Kinetic-energy split of mode shapes r (velocity lambda r; the common factor cancels) into
 // translation along the axis, in the rotor plane across it, normal to it, and the rotation
-// about the axis (SPEC.md `energy_fractions`). A hinge angle moves the blade rigidly: its
+// about the axis (docs/results.md, `energy_fractions`). A hinge angle moves the blade rigidly: its
 // points by n_j x (x - o_j), its sections by n_j. Each of the four is, at a mass point, a
 // fixed real combination of the element's DOFs and the hinge angles: the rows are formed
 // once at the equilibrium q, and each mode costs four dot products per point.

@@ -1,5 +1,5 @@
 #pragma once
-// Linearized eigen-analysis about an equilibrium (DESIGN.md "Analyses"): the first-order
+// Linearized eigen-analysis about an equilibrium (docs/equations.md, "Analyses"): the first-order
 // form of eq. (1), [I 0; 0 M] z' = [0 I; -K -D] z, its lowest eigenvalues by sparse
 // shift-invert (Spectra), frequency, damping ratio, energy fractions and mode type.
 

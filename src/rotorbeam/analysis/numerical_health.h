@@ -1,5 +1,5 @@
 #pragma once
-// Numerical health checks (issue 7): a model that computes but may compute badly gets a warning
+// Numerical health checks (docs/case-file.md, "Warnings"): a model that computes but may compute badly gets a warning
 // (the CLI prints it on stderr; results are still computed). Errors are the case reader's.
 
 #include <string>

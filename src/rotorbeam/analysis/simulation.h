@@ -1,5 +1,5 @@
 #pragma once
-// Time integration of the rotor (DESIGN.md "Analyses"): the generalized-alpha method of
+// Time integration of the rotor (docs/equations.md, "Time integration"): the generalized-alpha method of
 // Chung and Hulbert (1993) in the form of Arnold and Bruls (2007) for the nonlinear
 // equations R(z, z', z'', t) = 0 of each blade (blade_system.h), the hub's rotation
 // prescribed (`rotor.omega_profile`). Each step solves for z''_{n+1} by Newton's method with

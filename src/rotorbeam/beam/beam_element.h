@@ -1,5 +1,5 @@
 #pragma once
-// The straight two-node beam element (DESIGN.md "Element"): cubic Hermite fields for the
+// The straight two-node beam element (docs/equations.md, "Element"): cubic Hermite fields for the
 // axial u, chordwise v, normal w displacement and the torsion phi in the element frame;
 // shared nodal translations and small rotations in the floating frame; BAM's differential
 // DOFs (axial strain u' and twist rate phi' at each element end, paper footnote 1).
@@ -93,7 +93,7 @@ BeamElement MakeElement(double s0, const Eigen::Vector3d& X_A, const Eigen::Vect
                         const Eigen::Matrix3d& E, double beta_a, double beta_b,
                         const std::function<SectionStation(double x)>& section);
 
-/// S_tra and S_rot of the element at x = zeta/L (DESIGN.md: v' = theta_eta, w' = -theta_xi,
+/// S_tra and S_rot of the element at x = zeta/L (v' = theta_eta, w' = -theta_xi,
 /// taken for the shear-center line so that its offset couples bending and torsion; with
 /// shear flexibility the Timoshenko interpolation of math/timoshenko.h).
 ShapeMatrix ShapeFunctionsAt(const BeamElement& el, double x);

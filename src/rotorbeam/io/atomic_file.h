@@ -1,6 +1,6 @@
 #pragma once
-// Output files are written to a temporary name and renamed when complete (SPEC.md "Bad
-// input": never a half-written output file).
+// Output files are written to a temporary name and renamed when complete (docs/cli.md:
+// never a half-written output file).
 
 #include <fstream>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Import of a BModes v3 blade (main `.bmi` file and its section-property file) as a rotorbeam
-// case (issue 6, item 4). The mapping of every field, its signs and what is rejected are in
+// case. The mapping of every field, its signs and what is rejected are in
 // docs/bmodes.md; the field names below are BModes' own (User's Guide to BModes, Bir 2007,
 // "Main input file" and "Section properties file").
 
@@ -74,7 +74,7 @@ BModesBlade ReadBModesBladeString(const std::string& bmi_text, const std::string
 /// the precone and pitch, mesh nodes at el_loc, a tip mass as rigidly attached point masses.
 Case MakeCaseFromBModes(const BModesBlade& blade);
 
-/// The case as YAML (SPEC.md "Case file"), each value with a comment saying where it came from.
+/// The case as YAML (docs/case-file.md), each value with a comment saying where it came from.
 std::string WriteBModesCaseYaml(const BModesBlade& blade, const Case& c);
 
 }  // namespace rotorbeam

@@ -1,5 +1,5 @@
 #pragma once
-// Provenance of results (issue 7): every JSON result carries the program version and the
+// Provenance of results (docs/results.md): every JSON result carries the program version and the
 // SHA-256 of each input file of the case (the case file, then its `blade.sections_file`
 // table), so that a result can be traced to its input; `sha256sum FILE` gives the same digest.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Machine-readable results (SPEC.md "Machine-readable results").
+// Machine-readable results (docs/results.md).
 
 #include <nlohmann/json.hpp>
 #include <ostream>

@@ -1,6 +1,6 @@
 #pragma once
 // `simulate` results: the CSV time series (one row per output time, a header naming each
-// column with its unit) and the JSON of SPEC.md ("simulate"), both streamed sample by sample
+// column with its unit) and the JSON of docs/results.md ("simulate"), both streamed sample by sample
 // so that a long run's memory stays flat.
 
 #include <cstdio>

@@ -1,5 +1,5 @@
 #pragma once
-// Case: the plain data of one case file (SPEC.md, "Case file"), validated by the reader.
+// Case: the plain data of one case file (docs/case-file.md), validated by the reader.
 // Units are SI; angles are kept in degrees exactly as entered (keys ending in _deg).
 
 #include <Eigen/Core>
@@ -12,7 +12,7 @@
 
 namespace rotorbeam {
 
-/// Hub speed law for `simulate` (SPEC.md `rotor.omega_profile`).
+/// Hub speed law for `simulate` (`rotor.omega_profile`).
 struct OmegaProfile {
   enum class Type { constant, smooth_ramp, table };
   Type type = Type::constant;
@@ -29,7 +29,7 @@ struct Rotor {
 };
 
 enum class HingeAxis { flap, lag, pitch };     ///< revolute about current y, z, x
-enum class RotateAxis { pitch, cone, sweep };  ///< rigid rotation (SPEC.md sign conventions)
+enum class RotateAxis { pitch, cone, sweep };  ///< rigid rotation (docs/case-file.md signs)
 
 struct RigidBodySpec {
   double mass = 0.0;                                   ///< [kg]

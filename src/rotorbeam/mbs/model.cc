@@ -48,7 +48,7 @@ struct Polyline {
   }
 };
 
-// Smallest rotation taking x onto d (SPEC.md: the untwisted section frame of a segment).
+// Smallest rotation taking x onto d (docs/case-file.md: the untwisted section frame of a segment).
 Eigen::Matrix3d FrameAlong(const Eigen::Vector3d& d) {
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d axis = x.cross(d);

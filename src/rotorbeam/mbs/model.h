@@ -1,6 +1,6 @@
 #pragma once
-// Model: what does not change during an analysis, built once from a Case (DESIGN.md "The
-// data path"): the blade mesh and elements, the DOF map, the root chain, the rotor.
+// Model: what does not change during an analysis, built once from a Case: the blade
+// mesh and elements, the DOF map, the root chain, the rotor.
 //
 // Blade DOFs: the full vector holds, per node i, its 6 DOFs at 10 i and, per element e, its
 // 4 differential DOFs at 10 e + 6, so element e's 16 DOFs are the contiguous block at 10 e.

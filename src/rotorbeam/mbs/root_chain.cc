@@ -22,7 +22,7 @@ RootChain MakeRootChain(const std::vector<RootStep>& root, const std::string& so
         break;
       case RootStep::Kind::rotate: {
         const double a = step.angle_deg * kDeg;
-        // SPEC.md signs: pitch LE up about +x; cone tip up = about -y; sweep tip aft = about -z
+        // docs/case-file.md signs: pitch LE up about +x; cone tip up = about -y; sweep tip aft = about -z
         s.kind = RootChain::Step::Kind::rotate;
         s.rotation = step.rotate == RotateAxis::pitch  ? RotX(a)
                      : step.rotate == RotateAxis::cone ? RotY(-a)

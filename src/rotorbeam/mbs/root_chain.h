@@ -1,8 +1,8 @@
 #pragma once
-// The root chain of one blade (SPEC.md `root`): a tree branch from the hub to the blade's
+// The root chain of one blade (`root` in the case): a tree branch from the hub to the blade's
 // floating frame of rigid offsets, rigid rotations, revolute hinges with springs and dampers,
 // and rigid bodies, in relative (minimal) coordinates: one angle beta_j per hinge
-// (DESIGN.md "Multibody system").
+// (docs/equations.md, "Multibody").
 //
 // The kinematics are recursive, each frame's quantities in its own components: angular
 // velocity omega and acceleration alpha, origin velocity v and acceleration a (absolute,
@@ -22,7 +22,7 @@ namespace rotorbeam {
 struct ChainHinge {
   std::string name;          ///< "flap", "lag", "pitch" (a second of a kind: "flap_2")
   std::string key_path;      ///< `root[i]`
-  Eigen::Vector3d axis;      ///< signed unit axis in the hinge frame (SPEC.md angle signs)
+  Eigen::Vector3d axis;      ///< signed unit axis in the hinge frame (docs/case-file.md angle signs)
   double stiffness = 0;      ///< [N m/rad]
   double damping = 0;        ///< [N m s/rad]
   double neutral = 0;        ///< [rad]

@@ -1,5 +1,5 @@
 #pragma once
-// Prescribed time histories: the hub speed law (SPEC.md `rotor.omega_profile`) and the time
+// Prescribed time histories: the hub speed law (`rotor.omega_profile`) and the time
 // factor of an external load (`blade.loads[i].time`).
 
 #include "rotorbeam/mbs/case.h"

@@ -1,11 +1,11 @@
 #pragma once
-// One station of spanwise section properties (paper Table 1, SPEC.md `blade.sections`).
+// One station of spanwise section properties (paper Table 1, `blade.sections`).
 
 #include <Eigen/Core>
 
 namespace rotorbeam {
 
-/// Cross-section properties at arc length s (paper Table 1 and SPEC.md).
+/// Cross-section properties at arc length s (paper Table 1 and docs/case-file.md).
 struct SectionStation {
   double s = 0.0;  ///< [m] arc length along the reference axis
   double I00 = 0.0, I10 = 0.0, I01 = 0.0, I20 = 0.0, I02 = 0.0, I11 = 0.0;  ///< mass moments

@@ -1,6 +1,6 @@
 #pragma once
 // Spanwise section properties: stations by arc length s, linear in between; two stations
-// at the same s make a jump (DESIGN.md "Section properties").
+// at the same s make a jump.
 
 #include <vector>
 

@@ -57,7 +57,7 @@ std::vector<double> BModesFrequencies(const std::string& out_file) {
 }
 
 // Frequencies [Hz] of K x = w^2 M x about the equilibrium: BModes' eigenproblem (mass and
-// stiffness, no Coriolis matrix). K is symmetrized (its skew part is round-off, README).
+// stiffness, no Coriolis matrix). K is symmetrized (its skew part is round-off, docs/equations.md).
 std::vector<double> UndampedFrequencies(const Model& m, double omega) {
   const EquilibriumResult eq = SolveEquilibrium(m, omega);
   EXPECT_TRUE(eq.converged);

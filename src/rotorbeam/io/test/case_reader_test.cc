@@ -1,5 +1,5 @@
 // Tests of the case reader: a valid case reads to the right values and defaults, and every
-// class of bad input (SPEC.md "Bad input") throws InputError naming the key path, the line and
+// class of bad input (docs/case-file.md, "Rules") throws InputError naming the key path, the line and
 // column, and what was expected.
 
 #include "rotorbeam/io/case_reader.h"
@@ -22,7 +22,7 @@
 namespace rotorbeam {
 namespace {
 
-// Uses every key of SPEC.md "Case file"; values are distinct so that a mix-up shows.
+// Uses every key of docs/case-file.md; values are distinct so that a mix-up shows.
 constexpr std::string_view kFullCase = R"(name: propeller-moment
 rotor:
   omega: 100.0
@@ -586,7 +586,7 @@ TEST(CaseReader, DocumentMustBeOneMap) {
   EXPECT_NE(Message(two).find("expected one YAML document, got more than one"), std::string::npos);
 }
 
-// yaml-cpp 0.7's LoadAll never returns on these (yaml-cpp issue #1040).
+// yaml-cpp 0.7's LoadAll never returns on these (a yaml-cpp 0.7 bug).
 TEST(CaseReader, StrayCommaIsASyntaxErrorNotAHang) {
   const InputError comma = ErrorOf(",\n");
   EXPECT_EQ(comma.line(), 1);

@@ -36,7 +36,7 @@ TEST(Rotation, RotationVectorInvertsRodrigues) {
 }
 
 TEST(Rotation, AxisRotationsAreRightHanded) {
-  // About +x: y goes to z (SPEC.md: positive pitch puts the leading edge up).
+  // About +x: y goes to z (docs/case-file.md: positive pitch puts the leading edge up).
   EXPECT_LT((RotX(M_PI / 2) * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), kTol);
   EXPECT_LT((RotY(M_PI / 2) * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitX()).norm(), kTol);
   EXPECT_LT((RotZ(M_PI / 2) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), kTol);
