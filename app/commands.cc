@@ -99,6 +99,18 @@ int RunEquilibrium(const std::string& path, const AnalysisOptions& opt) {
   const EquilibriumSummary s = Summarize(m, eq);
   Say(opt, FormatEquilibrium(s));
   WriteJson(opt, WithProvenance(ToJson(s), c.inputs));
+  if (!opt.out.empty()) {  // the deformed blade: table and picture
+    std::filesystem::create_directories(opt.out);
+    const std::string csv = opt.out + "/deflection.csv";
+    WriteFileAtomically(csv, DeflectionCsv(m, eq.q));
+    std::string error;
+    if (!RunPlotting({"deflection", "--input", csv, "--out", opt.out + "/deflection", "--title",
+                      fmt::format("{} at {:g} rad/s", c.name, c.rotor.omega)},
+                     &error)) {
+      std::cerr << "rotorbeam: " << error << "\n";
+      return 1;
+    }
+  }
   return 0;
 }
 

@@ -27,26 +27,31 @@ std::string FormatModes(const ModesResult& modes, double omega, int blades) {
   const bool by_blade = blades > 1;
   std::string out =
       fmt::format("{:>3}  {}{:>12}  {:>9}  {:>10}  {:>11}  {:<13} {:>6} {:>6} {:>7} {:>6}\n", "#",
-                  by_blade ? "blade  " : "", "f [Hz]", "f [/rev]", "damping", "Re [1/s]", "type",
-                  "flap", "lag", "torsion", "axial");
-  int i = 1;
+                  by_blade ? "blade  x  " : "", "f [Hz]", "f [/rev]", "damping", "Re [1/s]",
+                  "type", "flap", "lag", "torsion", "axial");
+  int i = 0;
   bool any_overdamped = false;
   for (const Mode& m : modes.modes) {
+    ++i;
+    if (m.multiplicity == 0) continue;  // another blade's copy, counted in `x`
     const std::string per_rev = rev_hz > 0 ? fmt::format("{:9.4f}", m.frequency_hz / rev_hz)
                                            : std::string(9, '-');
-    const std::string blade = by_blade ? fmt::format("{:>5}  ", m.blade + 1) : "";
+    const std::string blade =
+        by_blade ? fmt::format("{:>5} {:>2}  ", m.blade + 1, m.multiplicity) : "";
     const std::string frequency =
         m.overdamped() ? fmt::format("{:>12}", "overdamped") : fmt::format("{:12.5f}", m.frequency_hz);
     any_overdamped = any_overdamped || m.overdamped();
     const std::string type = std::string(ToString(m.type)) + (m.rigid ? " (rigid)" : "");
     out += fmt::format(
-        "{:>3}  {}{}  {}  {:10.3e}  {:11.4e}  {:<13} {:6.3f} {:6.3f} {:7.3f} {:6.3f}\n", i++,
+        "{:>3}  {}{}  {}  {:10.3e}  {:11.4e}  {:<13} {:6.3f} {:6.3f} {:7.3f} {:6.3f}\n", i,
         blade, frequency, m.overdamped() ? std::string(9, '-') : per_rev, m.damping_ratio,
         m.real_part(), type, m.energy.flap, m.energy.lag, m.energy.torsion, m.energy.axial);
   }
   if (any_overdamped)
     out += "  overdamped: a real root, decaying at the rate Re without oscillating; it is not "
            "counted in --modes\n";
+  if (by_blade)
+    out += "  x: the number of blades with this mode (identical blades' modes are listed once)\n";
   return out;
 }
 

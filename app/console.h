@@ -10,8 +10,8 @@
 namespace rotorbeam {
 
 std::string FormatEquilibrium(const EquilibriumSummary& s);
-/// The modes table; a `blade` column (1-based) for a rotor of more than one blade, whose
-/// modes are listed once per blade.
+/// The modes table; for a rotor of more than one blade a `blade` column (1-based) and the
+/// mode's multiplicity `x` (identical blades' modes listed once).
 std::string FormatModes(const ModesResult& modes, double omega, int blades);
 
 /// Frequencies [Hz] of each branch (columns) over speed (rows).

@@ -9,11 +9,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "rotorbeam/analysis/equilibrium.h"
 #include "rotorbeam/analysis/modes.h"
+#include "rotorbeam/io/result_tables.h"
 #include "support/test_cases.h"
 
 namespace rotorbeam {
@@ -122,6 +127,144 @@ TEST(ArticulatedBlade, FourBladesGiveFourCopiesOfEachSingleBladeFrequency) {
     }
     EXPECT_EQ(blades, 0b1111) << "each copy belongs to another blade";
   }
+}
+
+// The rows of mode_shapes.csv as numbers by column name (the type column left out).
+std::vector<std::vector<double>> CsvRows(const std::string& text,
+                                         std::vector<std::string>* header) {
+  std::istringstream in(text);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream h(line);
+  while (std::getline(h, cell, ',')) header->push_back(cell);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::vector<double> row;
+    while (std::getline(r, cell, ','))
+      row.push_back(ModeTypeFromString(cell) ? 0.0 : std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The mode shapes are the blade's motion in the hub frame, hinges included: the stiff
+// blade's flap hinge mode is a straight line through the hinge (u_flap = beta (r - e R),
+// rot_flap = beta, the slope, at every node; before, the flexible DOFs alone were written
+// and the line was flat), its lag motion nil; the shape normalized to a tip translation of
+// 1 m, so that beta = 1 / (R - e R) and the generalized mass is beta^2 I_b = m (R - e R) / 3
+// (the rotary inertia of 1e-3 kg m and the blade's elastic deformation add ~1e-4 of it).
+TEST(ArticulatedBlade, ModeShapesAreTheMotionInTheHubFrameHingesIncluded) {
+  const Model m = BuildModel(RigidArticulatedCase(0.3 * HingeInertia() * kOmega * kOmega, 0.0));
+  const EquilibriumResult eq = SolveEquilibrium(m, kOmega);
+  ASSERT_TRUE(eq.converged);
+  const ModesResult modes = SolveRotorModes(m, {eq.q}, kOmega, 3);
+  ASSERT_TRUE(modes.ok);
+  std::vector<std::string> header;
+  const auto rows = CsvRows(ModeShapesCsv(m, modes), &header);
+  const auto col = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  int flap_mode = 0;
+  for (size_t k = 0; k < modes.modes.size(); ++k)
+    if (modes.modes[k].type == ModeType::flap && modes.modes[k].rigid)
+      flap_mode = static_cast<int>(k + 1);
+  ASSERT_GT(flap_mode, 0);
+  const double length = testing::RigidArticulated::R * (1 - kE);
+  std::vector<const std::vector<double>*> r;
+  for (const auto& row : rows)
+    if (static_cast<int>(row[col("mode")]) == flap_mode) r.push_back(&row);
+  const double sign = r.back()->at(col("u_flap")) > 0 ? 1.0 : -1.0;  // the tip's, |1|
+  const int nodes = static_cast<int>(r.size());
+  for (const std::vector<double>* row : r) {
+    const double s = row->at(col("s_m"));
+    EXPECT_NEAR(row->at(col("u_flap")), sign * s / length, 1e-6) << s;
+    EXPECT_NEAR(row->at(col("rot_flap")), sign / length, 1e-6) << s;
+    EXPECT_NEAR(row->at(col("u_lag")), 0.0, 1e-6) << s;
+    EXPECT_NEAR(row->at(col("rot_lag")), 0.0, 1e-6) << s;
+    EXPECT_NEAR(row->at(col("generalized_mass")), testing::RigidArticulated::mass * length / 3,
+                2e-4 * testing::RigidArticulated::mass * length / 3);
+  }
+  EXPECT_EQ(nodes, m.element_count() + 1);
+}
+
+// The slopes of a bending mode: rot_flap = d(u_flap)/ds and rot_lag = d(u_lag)/ds (central
+// differences of the nodal translations, to the mesh's O(h^2)), on the cantilever's first
+// flap and first lag modes. (The two columns were swapped.)
+TEST(ArticulatedBlade, ModeShapeRotationsAreTheSlopesOfTheirTranslations) {
+  const Model m = BuildModel(testing::UniformBeamCase(testing::SlenderCantilever(40)));
+  const EquilibriumResult eq = SolveEquilibrium(m, 0.0);
+  const ModesResult modes = SolveRotorModes(m, {eq.q}, 0.0, 4);
+  ASSERT_TRUE(modes.ok);
+  std::vector<std::string> header;
+  const auto rows = CsvRows(ModeShapesCsv(m, modes), &header);
+  const auto col = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  for (ModeType type : {ModeType::flap, ModeType::lag}) {
+    size_t k = 0;
+    while (modes.modes[k].type != type) ++k;
+    const std::string u = type == ModeType::flap ? "u_flap" : "u_lag";
+    const std::string rot = type == ModeType::flap ? "rot_flap" : "rot_lag";
+    std::vector<const std::vector<double>*> r;
+    for (const auto& row : rows)
+      if (static_cast<size_t>(row[col("mode")]) == k + 1) r.push_back(&row);
+    for (size_t i = 1; i + 1 < r.size(); ++i) {
+      const double slope = ((*r[i + 1])[col(u)] - (*r[i - 1])[col(u)]) /
+                           ((*r[i + 1])[col("s_m")] - (*r[i - 1])[col("s_m")]);
+      EXPECT_NEAR((*r[i])[col(rot)], slope, 2e-3 * std::abs(slope) + 1e-3) << u << " node " << i;
+    }
+  }
+}
+
+// The deformed blade of equilibrium --out in the hub frame: the stiff blade drooping under
+// gravity on its flap hinge (spring k, at 30 rad/s) is the straight blade turned about the
+// hinge at e R by the flap angle beta: its nodes at (e R + s cos beta, 0, s sin beta), the
+// undeformed ones at (e R + s, 0, 0); the stiff blade's own bending adds < 1e-7 m.
+TEST(ArticulatedBlade, DeflectionIsTheBladeTurnedAboutItsHinge) {
+  Case c = RigidArticulatedCase(0.3 * HingeInertia() * kOmega * kOmega, 1e6);
+  c.rotor.gravity = Eigen::Vector3d(0, 0, -9.81);
+  const Model m = BuildModel(c);
+  const EquilibriumResult eq = SolveEquilibrium(m, kOmega);
+  ASSERT_TRUE(eq.converged);
+  const double beta = eq.q(m.HingeIndex(0)), eR = kE * testing::RigidArticulated::R;
+  ASSERT_LT(beta, -1e-3);  // it droops
+  std::vector<std::string> header;
+  const auto rows = CsvRows(DeflectionCsv(m, eq.q), &header);
+  const auto col = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  ASSERT_EQ(rows.size(), static_cast<size_t>(m.element_count() + 1));
+  for (const auto& row : rows) {
+    const double s = row[col("s_m")];
+    EXPECT_NEAR(row[col("x0_m")], eR + s, 1e-12) << s;
+    EXPECT_NEAR(row[col("x_m")], eR + s * std::cos(beta), 1e-6) << s;
+    EXPECT_NEAR(row[col("y_m")], 0.0, 1e-6) << s;
+    EXPECT_NEAR(row[col("z_m")], s * std::sin(beta), 1e-6) << s;
+  }
+}
+
+// N identical blades (gravity along the shaft) have the same modes: the table lists each
+// once, with the multiplicity N, and the copies keep their blade.
+TEST(ArticulatedBlade, IdenticalBladesModesAreListedOnceWithTheirMultiplicity) {
+  Case c = testing::ArticulatedBladeCase(40.0);
+  c.rotor.blades = 3;
+  const Model m = BuildModel(c);
+  const std::vector<EquilibriumResult> eq = SolveRotorEquilibrium(m, 40.0);
+  std::vector<Eigen::VectorXd> q;
+  for (const EquilibriumResult& e : eq) q.push_back(e.q);
+  const ModesResult modes = SolveRotorModes(m, q, 40.0, 4);
+  ASSERT_TRUE(modes.ok);
+  int listed = 0, copies = 0;
+  for (const Mode& mode : modes.modes) {
+    listed += mode.multiplicity == 3;
+    copies += mode.multiplicity == 0;
+  }
+  EXPECT_EQ(listed, 4);
+  EXPECT_EQ(copies, 8);
+  std::vector<std::string> header;
+  const auto rows = CsvRows(ModeShapesCsv(m, modes), &header);
+  EXPECT_EQ(rows.size(), 4u * (m.element_count() + 1));
 }
 
 }  // namespace

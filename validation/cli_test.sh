@@ -116,6 +116,15 @@ if expect_exit 0 "modes --out" "$exe" modes "$src/cases/propeller_moment.yaml" -
   [ "$(wc -l <"$work/ms/mode_shapes.csv")" -eq $((1 + 3 * 6)) ] || fail "mode_shapes.csv rows"
   [ -s "$work/ms/mode_shapes.png" ] && [ -s "$work/ms/mode_shapes.svg" ] || fail "mode shape pictures"
 fi
+# 6b. The deformed blade of an equilibrium: table (a row per node) and picture of the axis.
+if expect_exit 0 "equilibrium --out" "$exe" equilibrium "$src/cases/articulated_rotor.yaml" \
+    --out "$work/eq" --quiet; then
+  head -1 "$work/eq/deflection.csv" | grep -q '^s_m,x0_m,y0_m,z0_m,x_m,y_m,z_m,' ||
+    fail "deflection.csv header"
+  [ "$(wc -l <"$work/eq/deflection.csv")" -eq $((1 + 17)) ] || fail "deflection.csv: 17 nodes"
+  grep -q 'id="axis-side"' "$work/eq/deflection.svg" || fail "deflection.svg: no side view"
+  [ -s "$work/eq/deflection.png" ] || fail "deflection.png missing"
+fi
 expect_exit 2 "bad omega range" "$exe" campbell "$src/cases/propeller_moment.yaml" --omega-range 5:1:3
 expect_exit 2 "omega range count" "$exe" campbell "$src/cases/propeller_moment.yaml" --omega-range 0:1:x
 # START:STOP:COUNT options (one parser, app/value_range.cc): each option's limits and wording.

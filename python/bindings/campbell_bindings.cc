@@ -71,6 +71,7 @@ void RegisterCampbell(py::module_& m) {
       .def_readonly("rigid", &CampbellBranch::rigid, "rigid at the labelling speed")
       .def_property_readonly("real_part", [](const CampbellBranch& b) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(b.real_part.data(), b.real_part.size())); }, "Re lambda [1/s] per speed")
       .def_property_readonly("frequency_hz", [](const CampbellBranch& b) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(b.frequency_hz.data(), b.frequency_hz.size())); }, "[Hz] per speed")
+      .def_property_readonly("frequency_per_rev", [](const CampbellBranch& b) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(b.frequency_per_rev.data(), b.frequency_per_rev.size())); }, "frequency over the rotor speed in rev/s, per speed; NaN at rest")
       .def_property_readonly("damping_ratio", [](const CampbellBranch& b) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(b.damping_ratio.data(), b.damping_ratio.size())); }, "per speed")
       .def_property_readonly("energy_fractions",
                              [](const CampbellBranch& b) {
@@ -108,7 +109,7 @@ void RegisterCampbell(py::module_& m) {
                                Eigen::MatrixXd f(c.branches.size(), c.omega.size());
                                for (size_t i = 0; i < c.branches.size(); ++i)
                                  for (size_t k = 0; k < c.omega.size(); ++k)
-                                   f(i, k) = PerRev(c.branches[i].frequency_hz[k], c.omega[k]);
+                                   f(i, k) = c.branches[i].frequency_per_rev[k];
                                return f;
                              },
                              "NaN at rest (null in the JSON)")

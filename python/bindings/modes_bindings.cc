@@ -61,6 +61,14 @@ void RegisterModes(py::module_& m) {
                              "kinetic energy split {flap, lag, torsion, axial}")
       .def_readonly("shape", &Mode::shape,
                     "complex shape over the free DOFs z (largest nodal translation or rotation 1)")
+      .def_property_readonly(
+          "node_motion", [](const Mode& mo) { return Eigen::MatrixXcd(mo.nodes); },
+          "the blade's motion along the span, hinges included: one row per node (root first,\n"
+          "at Modes.model.node_s), columns the translation (3) [m] and rotation (3) [rad] in\n"
+          "the floating frame's axes, complex, for the shape as normalized")
+      .def_readonly("generalized_mass", &Mode::generalized_mass, "shape^H M shape of the normalized shape")
+      .def_readonly("multiplicity", &Mode::multiplicity,
+                    "blades with this mode (on the first blade's; 0 on the others' copies)")
       .def_property_readonly("blade", [](const Mode& mo) { return mo.blade + 1; },
                              "which blade (1-based, as in the JSON)")
       .def("__repr__", [](const Mode& mo) {

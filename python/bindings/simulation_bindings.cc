@@ -108,9 +108,13 @@ Eigen::MatrixXd Series3(const SimulationOut& s, F value) {
   return v;
 }
 
-void CheckBlade(const SimulationOut& s, int blade) {
+// The 0-based index of blade `blade` (1-based, as in the JSON and the CLI).
+int BladeIndex(const SimulationOut& s, int blade) {
   const int n = s.samples.empty() ? 0 : static_cast<int>(s.samples.front().blades.size());
-  if (blade < 0 || blade >= n) throw py::index_error("blade index out of range");
+  if (blade < 1 || blade > n)
+    throw py::index_error("blade: expected 1 to " + std::to_string(n) + " (1-based), got " +
+                          std::to_string(blade));
+  return blade - 1;
 }
 
 }  // namespace
@@ -120,7 +124,7 @@ void RegisterSimulation(py::module_& m) {
       m, "Simulation",
       "A time integration (the CLI's `simulate`): one sample at t = 0 and every dt. Arrays\n"
       "have one entry (row) per sample; the blade-wise ones are blade 1's, blade(b) gives\n"
-      "those of blade b (0-based).")
+      "those of blade b (1-based).")
       .def_property_readonly("completed", [](const SimulationOut& s) { return s.result.ok; }, "reached t_end")
       .def_property_readonly("message", [](const SimulationOut& s) { return s.result.message; }, "why it stopped early (else empty)")
       .def_property_readonly("t_reached", [](const SimulationOut& s) { return s.result.t_reached; }, "[s]")
@@ -133,33 +137,33 @@ void RegisterSimulation(py::module_& m) {
       .def_property_readonly("hinge_names", [](const SimulationOut& s) { return s.hinge_names; }, "hinge names (keys of hinges_deg_of, less _deg)")
       .def(
           "tip_displacement_of",
-          [](const SimulationOut& s, int b) {
-            CheckBlade(s, b);
+          [](const SimulationOut& s, int blade) {
+            const int b = BladeIndex(s, blade);
             return Series3(s, [b](const SimulationSample& x) { return x.blades[b].tip_displacement; });
           },
-          py::arg("blade"), "tip displacement [m] of blade b (0-based), floating frame, n x 3")
+          py::arg("blade"), "tip displacement [m] of blade b (1-based), floating frame, n x 3")
       .def(
           "tip_elastic_twist_deg_of",
-          [](const SimulationOut& s, int b) {
-            CheckBlade(s, b);
+          [](const SimulationOut& s, int blade) {
+            const int b = BladeIndex(s, blade);
             return Series(s, [b](const SimulationSample& x) { return x.blades[b].tip_elastic_twist * kDeg; });
           },
-          py::arg("blade"), "tip elastic twist [deg] of blade b (0-based)")
+          py::arg("blade"), "tip elastic twist [deg] of blade b (1-based)")
       .def(
           "hinges_deg_of",
-          [](const SimulationOut& s, int b) {
-            CheckBlade(s, b);
+          [](const SimulationOut& s, int blade) {
+            const int b = BladeIndex(s, blade);
             py::dict d;
             for (size_t h = 0; h < s.hinge_names.size(); ++h)
               d[py::str(s.hinge_names[h] + "_deg")] =
                   Series(s, [b, h](const SimulationSample& x) { return x.blades[b].hinges(h) * kDeg; });
             return d;
           },
-          py::arg("blade"), "hinge angles [deg] of blade b (0-based), by name")
+          py::arg("blade"), "hinge angles [deg] of blade b (1-based), by name")
       .def(
           "energy_of",
-          [](const SimulationOut& s, int b) {
-            CheckBlade(s, b);
+          [](const SimulationOut& s, int blade) {
+            const int b = BladeIndex(s, blade);
             const auto e = [&](auto f) {
               return Series(s, [b, f](const SimulationSample& x) { return f(x.blades[b].energy); });
             };
@@ -173,18 +177,18 @@ void RegisterSimulation(py::module_& m) {
             return d;
           },
           py::arg("blade"),
-          "energies [J] of blade b (0-based): kinetic, kinetic_relative (T2), transport (T0),\n"
+          "energies [J] of blade b (1-based): kinetic, kinetic_relative (T2), transport (T0),\n"
           "strain, potential, jacobi (T2 + V - T0)")
       .def(
           "root_loads_of",
-          [](const SimulationOut& s, int b) {
-            CheckBlade(s, b);
+          [](const SimulationOut& s, int blade) {
+            const int b = BladeIndex(s, blade);
             py::dict d;
             d["force"] = Series3(s, [b](const SimulationSample& x) { return x.blades[b].root_loads.force; });
             d["moment"] = Series3(s, [b](const SimulationSample& x) { return x.blades[b].root_loads.moment; });
             return d;
           },
-          py::arg("blade"), "root force [N] and moment [N m] of blade b (0-based), n x 3 each")
+          py::arg("blade"), "root force [N] and moment [N m] of blade b (1-based), n x 3 each")
       .def("to_dict", [](const SimulationOut& s) { return ToPython(s.json); },
            "What `rotorbeam simulate --json` writes, as Python objects.")
       .def("__len__", [](const SimulationOut& s) { return s.samples.size(); })

@@ -6,7 +6,9 @@ Used by the command line (``rotorbeam campbell``, ``rotorbeam demo``) through
     from rotorbeam import plotting
     plotting.campbell([("campbell.json", "complemented")], "campbell", per_rev=False)
     plotting.campbell([(rotorbeam.campbell(case), "S complemented")], "campbell")
+    plotting.campbell(rotorbeam.campbell(case), "campbell")
     plotting.modeshapes(rotorbeam.modes(case), "mode_shapes")
+    plotting.deflection("out/deflection.csv", "deflection")
     plotting.plot_time_series(rotorbeam.simulate(case, 1.0, 1e-3), "time_series")
     plotting.sweep([("sweep.json", "S complemented")], "sweep")
 
@@ -25,7 +27,6 @@ TYPE_COLORS = {
     "lag": "tab:green",
     "torsion": "tab:red",
     "axial": "tab:purple",
-    "rigid": "tab:gray",
 }
 STYLES = ["-", "--", ":", "-."]
 
@@ -70,8 +71,8 @@ def read_reference(source):
 def campbell(inputs, out_stem, per_rev=False, title=None, max_rays=8, reference=None):
     """Campbell diagram of one or more `campbell` JSON results.
 
-    inputs: list of (source, label) pairs, source a `campbell` JSON file, its dict or a
-    rotorbeam.Campbell; the first is drawn solid, others dashed.
+    inputs: one result, or a list of (source, label) pairs; a source is a `campbell` JSON
+    file, its dict or a rotorbeam.Campbell; the first is drawn solid, others dashed.
     reference: optional points to draw as markers (see read_reference), one marker per
     label; each label's points are one SVG element with the id ``reference-<label>``.
     Writes out_stem.png and out_stem.svg; each branch line has the SVG id
@@ -82,24 +83,35 @@ def campbell(inputs, out_stem, per_rev=False, title=None, max_rays=8, reference=
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    if isinstance(inputs, (str, os.PathLike, dict)) or hasattr(inputs, "to_dict"):
+        inputs = [(inputs, "")]  # one result
     fig, ax = plt.subplots(figsize=(8, 6))
     drawn = 0
     types = set()
     fmax = 0.0
     omega_max = 0.0
+    end_labels = []  # (frequency, speed, label) at each branch's last point
     for i, (path, label) in enumerate(inputs):
         data = _load(path)
         omega = data["omega"]
         omega_max = max(omega_max, max(omega))
+        w_last = max(omega)
         for branch in data["modes"]:
+            # no frequency where the branch is an overdamped root (a decay rate, no oscillation)
+            overdamped = branch.get("overdamped") or [False] * len(omega)
             if per_rev:
-                pts = [(w, f) for w, f in zip(omega, branch["frequency_per_rev"]) if f is not None]
+                pts = [(w, f) for w, f, od in zip(omega, branch["frequency_per_rev"], overdamped)
+                       if f is not None and not od]
             else:
-                pts = list(zip(omega, branch["frequency_hz"]))
+                pts = [(w, f) for w, f, od in zip(omega, branch["frequency_hz"], overdamped)
+                       if not od]
             if not pts:
                 continue
             xs, ys = zip(*pts)
-            fmax = max(fmax, max(ys))
+            # per rev grows without bound towards rest: the scale from the speeds of at least
+            # 10% of the last one
+            scaled = [f for w, f in pts if not per_rev or w >= 0.1 * w_last]
+            fmax = max([fmax] + scaled)
             types.add(branch["type"])
             (line,) = ax.plot(
                 xs,
@@ -113,8 +125,7 @@ def campbell(inputs, out_stem, per_rev=False, title=None, max_rays=8, reference=
             line.set_gid(f'branch-{i}-{branch["label"]}')
             drawn += 1
             if i == 0:
-                ax.annotate(branch["label"], (xs[-1], ys[-1]), textcoords="offset points",
-                            xytext=(4, 0), fontsize=8, va="center")
+                end_labels.append((ys[-1], xs[-1], branch["label"]))
     ref_handles = []
     if reference is not None:
         groups = {}
@@ -136,10 +147,12 @@ def campbell(inputs, out_stem, per_rev=False, title=None, max_rays=8, reference=
                                           label=f"{label} (reference)" if label else "reference"))
     # per-rev excitation: f = n Omega / (2 pi), or the horizontal lines n/rev
     if per_rev:
+        top = fmax * 1.1 if fmax > 0 else 1
         for n in range(1, max_rays + 1):
-            if n <= fmax * 1.05:
+            if n <= top:
                 ax.axhline(n, color="0.8", lw=0.8, zorder=0)
                 ax.text(omega_max, n, f"{n}P", fontsize=7, color="0.5", va="bottom", ha="right")
+        ax.set_ylim(0, top)
     else:
         top = fmax * 1.1 if fmax > 0 else 1
         for n in range(1, max_rays + 1):
@@ -149,6 +162,7 @@ def campbell(inputs, out_stem, per_rev=False, title=None, max_rays=8, reference=
             x, y = (omega_max, f_end) if f_end <= top else (omega_max * top / f_end, top)
             ax.text(x, y, f"{n}P", fontsize=7, color="0.5", va="top", ha="right")
         ax.set_ylim(0, top)
+    _label_ends(ax, end_labels)
     ax.set_xlabel("rotor speed Omega [rad/s]")
     ax.set_ylabel("frequency [per rev]" if per_rev else "frequency [Hz]")
     if title:
@@ -164,6 +178,25 @@ def campbell(inputs, out_stem, per_rev=False, title=None, max_rays=8, reference=
     _save(fig, out_stem, 120)
     plt.close(fig)
     return drawn
+
+
+def _label_ends(ax, end_labels):
+    """Each branch's label beside its last point, moved apart vertically (at least 3% of the
+    axis height between neighbours, within the axes) so that close branches' labels do not
+    overlap. Returns the labels' heights, in the order of the branches' last frequencies."""
+    bottom, top = ax.get_ylim()
+    left, right = ax.get_xlim()
+    gap = 0.03 * (top - bottom)
+    heights = []
+    for y, _, _ in sorted(end_labels):
+        heights.append(max(min(y, top), heights[-1] + gap) if heights else min(y, top))
+    # a stack pushed past the top moves down as a whole (not below the axis)
+    excess = max(0.0, heights[-1] - (top - gap / 2)) if heights else 0.0
+    heights = [max(h - excess, bottom) for h in heights]
+    for h, (y, x, label) in zip(heights, sorted(end_labels)):
+        ax.annotate(label, (x, min(y, top)), xytext=(x + 0.01 * (right - left), h),
+                    textcoords="data", fontsize=8, va="center", annotation_clip=False)
+    return heights
 
 
 SWEEP_AXES = {"pitch_deg": "collective pitch [deg]", "omega_rad_s": "rotor speed Omega [rad/s]"}
@@ -236,8 +269,11 @@ def sweep(inputs, out_stem, title=None):
 
 def modeshapes(csv_path, out_stem, title=None):
     """Mode shapes from `rotorbeam modes --out` (mode_shapes.csv, or a rotorbeam.Modes):
-    flap, lag and axial translation and the torsion rotation along the span, one line per
-    mode. Writes out_stem.png and out_stem.svg; returns the number of modes drawn."""
+    the flap, lag and axial translation and the torsion rotation along the span, the hinges'
+    motion included (a rigid flap hinge mode is a straight line), one line per distinct mode
+    (identical blades' modes once, with their multiplicity). A panel whose values are all
+    round-off beside the largest of the mode set is drawn on the common scale, not
+    magnified. Writes out_stem.png and out_stem.svg; returns the number of modes drawn."""
     import csv
     import io
 
@@ -257,13 +293,27 @@ def modeshapes(csv_path, out_stem, title=None):
     panels = [("u_flap", "flap translation"), ("u_lag", "lag translation"),
               ("u_axial", "axial translation"), ("rot_torsion", "torsion rotation [rad]")]
     fig, axes = plt.subplots(len(panels), 1, figsize=(8, 9), sharex=True)
+    largest = {key: 0.0 for key, _ in panels}
     for k, rows in sorted(modes.items()):
         s = [float(r["s_m"]) for r in rows]
-        label = f'{k}: {float(rows[0]["frequency_hz"]):.4g} Hz {rows[0]["type"]}'
+        first = rows[0]
+        label = f'{k}: {float(first["frequency_hz"]):.4g} Hz {first["type"]}'
+        if first.get("rigid") == "1":
+            label += " (rigid)"
+        if int(first.get("multiplicity", "1")) > 1:
+            label += f' x{first["multiplicity"]}'
         for ax, (key, _) in zip(axes, panels):
-            (line,) = ax.plot(s, [float(r[key]) for r in rows], marker=".", label=label)
+            y = [float(r[key]) for r in rows]
+            largest[key] = max(largest[key], max(abs(v) for v in y))
+            (line,) = ax.plot(s, y, marker=".", label=label)
             line.set_gid(f"mode-{k}-{key}")
-    for ax, (_, name) in zip(axes, panels):
+    # The translations share one scale, the torsion rotation has its own; a panel below 1e-6
+    # of its scale holds round-off only.
+    translation = max(largest[key] for key in ("u_flap", "u_lag", "u_axial")) or 1.0
+    for ax, (key, name) in zip(axes, panels):
+        scale = largest[key] if key == "rot_torsion" else translation
+        if largest[key] <= 1e-6 * scale or scale == 0:
+            ax.set_ylim(-1.05 * (scale or 1.0), 1.05 * (scale or 1.0))
         ax.set_ylabel(name, fontsize=8)
         ax.grid(True, alpha=0.3)
     axes[-1].set_xlabel("arc length s [m]")
@@ -274,6 +324,44 @@ def modeshapes(csv_path, out_stem, title=None):
     _save(fig, out_stem, 110)
     plt.close(fig)
     return len(modes)
+
+
+def deflection(csv_path, out_stem, title=None):
+    """The deformed blade from `rotorbeam equilibrium --out` (deflection.csv): the axis in the
+    hub frame seen from the side (z over x: flap) and from above (y over x: lag), undeformed
+    dashed and deformed solid, and the elastic twist along the span. Writes out_stem.png and
+    out_stem.svg (SVG ids ``axis-side``, ``axis-top``, ``twist``); returns the number of nodes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    with open(csv_path, encoding="utf-8", newline="") as f:
+        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    col = lambda key: [r[key] for r in rows]
+    fig, axes = plt.subplots(3, 1, figsize=(8, 8))
+    for ax, (vertical, name, gid) in zip(axes[:2], [("z", "flap: z [m]", "axis-side"),
+                                                    ("y", "lag: y [m]", "axis-top")]):
+        ax.plot(col("x0_m"), col(f"{vertical}0_m"), "--", color="0.6", label="undeformed")
+        (line,) = ax.plot(col("x_m"), col(f"{vertical}_m"), "-o", markersize=3,
+                          color="tab:blue", label="deformed")
+        line.set_gid(gid)
+        ax.set_ylabel(name, fontsize=8)
+        ax.set_xlabel("x [m] (hub frame, radial)", fontsize=8)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    (line,) = axes[2].plot(col("s_m"), col("elastic_twist_deg"), "-o", markersize=3,
+                           color="tab:red")
+    line.set_gid("twist")
+    axes[2].set_ylabel("elastic twist [deg]", fontsize=8)
+    axes[2].set_xlabel("arc length s [m]")
+    axes[2].grid(True, alpha=0.3)
+    if title:
+        axes[0].set_title(title)
+    fig.tight_layout()
+    _save(fig, out_stem, 110)
+    plt.close(fig)
+    return len(rows)
 
 
 ENERGY_KEYS = ["kinetic", "strain", "potential", "jacobi"]
@@ -357,6 +445,10 @@ def main(argv=None):
     m.add_argument("--input", required=True, help="mode_shapes.csv")
     m.add_argument("--out", required=True, help="output file stem (.png and .svg)")
     m.add_argument("--title")
+    d = sub.add_parser("deflection", help="the deformed blade from deflection.csv")
+    d.add_argument("--input", required=True, help="deflection.csv")
+    d.add_argument("--out", required=True, help="output file stem (.png and .svg)")
+    d.add_argument("--title")
     t = sub.add_parser("timeseries", help="time series from simulate JSON")
     t.add_argument("--input", required=True, help="simulate JSON file")
     t.add_argument("--out", required=True, help="output file stem (.png and .svg)")
@@ -368,6 +460,9 @@ def main(argv=None):
         return 0
     if args.what == "modeshapes":
         modeshapes(args.input, args.out, title=args.title)
+        return 0
+    if args.what == "deflection":
+        deflection(args.input, args.out, title=args.title)
         return 0
     labels = args.label + [f"case {i + 1}" for i in range(len(args.label), len(args.input))]
     if args.what == "sweep":

@@ -86,6 +86,14 @@ def test_mode_shapes_are_complex_arrays(propeller, cli, tmp_path):
     assert result[-1].frequency_hz == result.frequency_hz[-1]
     np.testing.assert_array_equal(result.eigenvalues, [m.eigenvalue for m in result])
     assert result.frequencies_of_type("torsion")[0] == pytest.approx(18.1958, rel=1e-5)
+    with pytest.raises(ValueError, match="flap, lag, torsion or axial"):
+        result.frequencies_of_type("rigid")
+    # the spanwise shape as an array: a row per node, translation and rotation
+    nodes = len(result.model.node_s)
+    for mode in result:
+        assert mode.node_motion.shape == (nodes, 6) and mode.node_motion.dtype == np.complex128
+        np.testing.assert_array_equal(mode.node_motion[0, :], 0)  # the clamped root
+        assert mode.generalized_mass > 0
     # the mode-shape table is the CLI's mode_shapes.csv
     out = tmp_path / "shapes"
     proc = subprocess.run([cli.binary, "modes", str(PROPELLER), "--modes", "3", "--quiet",
@@ -109,8 +117,20 @@ def test_campbell_equals_the_cli(propeller, cli, tmp_path):
     assert t1.type == "torsion"
     assert t1.frequency_hz[-1] == pytest.approx(18.1958, rel=1e-5)
     assert t1.energy_fractions.shape == (6, 4)
+    # per rev on the branch as in the JSON: frequency over omega / (2 pi), NaN at rest
+    t1_json = next(b for b in expected["modes"] if b["label"] == "T1")
+    assert np.isnan(t1.frequency_per_rev[0])
+    np.testing.assert_allclose(t1.frequency_per_rev[1:], t1_json["frequency_per_rev"][1:],
+                               rtol=1e-15)
+    np.testing.assert_allclose(t1.frequency_per_rev[1:],
+                               t1.frequency_hz[1:] / (result.omega[1:] / (2 * np.pi)), rtol=1e-14)
+    np.testing.assert_array_equal(t1.real_part, t1_json["real_part"])
     with pytest.raises(KeyError):
         result.branch("X9")
+    # one result drawn alone, without a (source, label) list
+    from rotorbeam import plotting
+    assert plotting.campbell(result, str(tmp_path / "one")) == 3
+    assert (tmp_path / "one.png").stat().st_size > 0
 
 
 def test_campbell_default_range_and_speeds(twisted, cli, tmp_path):

@@ -33,7 +33,7 @@ def test_simulate_equals_the_cli(path, kwargs, args, cli_simulate, tmp_path):
     np.testing.assert_array_equal(result.t, expected["t"])
     np.testing.assert_array_equal(result.psi_deg, expected["psi_deg"])
     np.testing.assert_array_equal(result.omega, expected["omega"])
-    for b, blade in enumerate(expected["blades"]):
+    for b, blade in enumerate(expected["blades"], start=1):  # 1-based, as in the JSON
         np.testing.assert_array_equal(result.tip_displacement_of(b), blade["tip_displacement"])
         np.testing.assert_array_equal(result.tip_elastic_twist_deg_of(b), blade["tip_elastic_twist_deg"])
         for key, values in result.energy_of(b).items():
@@ -42,18 +42,20 @@ def test_simulate_equals_the_cli(path, kwargs, args, cli_simulate, tmp_path):
         np.testing.assert_array_equal(loads["force"], blade["root_loads"]["force"])
         np.testing.assert_array_equal(loads["moment"], blade["root_loads"]["moment"])
         assert {k: list(v) for k, v in result.hinges_deg_of(b).items()} == blade["hinges_deg"]
-    assert result.tip_displacement_of(0).shape == (n, 3)
+    assert result.tip_displacement_of(1).shape == (n, 3)
 
 
 def test_simulate_from_equilibrium_stays_there():
     case = rotorbeam.load_case(str(PROPELLER))
     result = rotorbeam.simulate(case, t_end=0.02, dt=0.01)
-    twist = result.tip_elastic_twist_deg_of(0)
+    twist = result.tip_elastic_twist_deg_of(1)
     assert twist[0] == pytest.approx(rotorbeam.equilibrium(case).tip_elastic_twist_deg, rel=1e-9)
     np.testing.assert_allclose(twist, twist[0], rtol=1e-6)
     assert result.t[-1] == pytest.approx(0.02)
-    with pytest.raises(IndexError):
-        result.energy_of(1)
+    with pytest.raises(IndexError, match="blade: expected 1 to 1"):
+        result.energy_of(2)
+    with pytest.raises(IndexError, match="1-based"):
+        result.energy_of(0)
 
 
 def test_simulate_checks_its_options():
@@ -88,7 +90,7 @@ def test_simulate_modal_equals_the_cli(constant_speed_case, cli_simulate, tmp_pa
     assert expected["model"] == "modal"
     assert_json_close(result.to_dict(), expected)
     assert result.completed and len(result) == 6
-    tip = result.tip_displacement_of(0)
+    tip = result.tip_displacement_of(1)
     assert np.ptp(tip[:, 2]) > 1e-6  # the step moved the tip: not a trivial comparison
     full = rotorbeam.simulate(case, t_end=0.05, dt=0.01, substeps=2)
     assert full.to_dict()["model"] == "full"

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <fmt/format.h>
 #include <map>
 
@@ -146,6 +148,8 @@ CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omeg
       const Mode& m = modes.modes[pick[b]];
       CampbellBranch& br = res.branches[b];
       br.frequency_hz.push_back(m.frequency_hz);
+      br.frequency_per_rev.push_back(omega[k] > 0 ? m.frequency_hz * 2 * std::numbers::pi / omega[k]
+                                                  : std::numeric_limits<double>::quiet_NaN());
       br.damping_ratio.push_back(m.damping_ratio);
       br.real_part.push_back(m.real_part());
       br.overdamped.push_back(m.overdamped());

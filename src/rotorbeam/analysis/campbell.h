@@ -17,6 +17,7 @@ struct CampbellBranch {
   ModeType type = ModeType::flap;  ///< dominant type at the labelling speed
   bool rigid = false;              ///< rigid at the labelling speed (Mode::rigid)
   std::vector<double> frequency_hz;
+  std::vector<double> frequency_per_rev;  ///< frequency over the speed in rev/s; NaN at rest
   std::vector<double> damping_ratio;
   std::vector<double> real_part;  ///< Re lambda [1/s]
   /// Whether the branch is an overdamped (real) root at that speed: no frequency there, a

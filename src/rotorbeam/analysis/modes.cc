@@ -1,6 +1,7 @@
 #include "rotorbeam/analysis/modes.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <Eigen/SparseLU>
 #include <Spectra/GenEigsRealShiftSolver.h>
 #include <algorithm>
@@ -82,6 +83,16 @@ class EnergySplit {
     std::vector<double> beta(nh);
     for (int j = 0; j < nh; ++j) beta[j] = q(model.HingeIndex(j));
     const ChainState<double> chain = EvaluateChain<double>(model.chain, {}, beta, beta, beta);
+    for (int j = 0; j < nh; ++j) {
+      n_.push_back(chain.ffr.n[j]);
+      o_.push_back(chain.ffr.o[j]);
+    }
+    for (int i = 0; i <= model.element_count(); ++i) {
+      const Eigen::Vector3d X = i < model.element_count() ? model.elements[i].X_A
+                                                          : model.elements.back().X_B;
+      node_x_.push_back(i > 0 ? Eigen::Vector3d(X + full_q.segment<3>(Model::NodeOffset(i)))
+                              : X);
+    }
     for (int e = 0; e < model.element_count(); ++e) {
       const BeamElement& el = model.elements[e];
       const SpanBasis b = SpanBasisAt(model, e);
@@ -107,6 +118,28 @@ class EnergySplit {
       for (const SectionPoint& p : el.points) add(p, p.weight);
       for (const SectionPoint& p : el.lumped) add(p, 1.0);
     }
+  }
+
+  // The nodes' motion in shape r (Mode::nodes).
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 6> NodeMotions(
+      const Eigen::VectorXcd& r) const {
+    const int nh = model_.hinge_count(), nodes = model_.element_count() + 1;
+    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 6> out(nodes, 6);
+    for (int i = 0; i < nodes; ++i) {
+      Eigen::Vector3cd t = Eigen::Vector3cd::Zero(), w = Eigen::Vector3cd::Zero();
+      if (i > 0) {  // the root node is clamped to the floating frame
+        const int o = Model::NodeOffset(i) - kNodeDofs;
+        t = r.segment<3>(o);
+        w = r.segment<3>(o + 3);
+      }
+      for (int j = 0; j < nh; ++j) {
+        const std::complex<double> beta = r(model_.HingeIndex(j));
+        t += (n_[j].cross(node_x_[i] - o_[j])).cast<std::complex<double>>() * beta;
+        w += n_[j].cast<std::complex<double>>() * beta;
+      }
+      out.row(i) << t.transpose(), w.transpose();
+    }
+    return out;
   }
 
   EnergyFractions operator()(const Eigen::VectorXcd& r) const {
@@ -146,6 +179,8 @@ class EnergySplit {
   };
   const Model& model_;
   std::vector<Point> points_;
+  std::vector<Eigen::Vector3d> n_, o_;  // hinge axes and points at equilibrium (FFR)
+  std::vector<Eigen::Vector3d> node_x_;  // node positions at equilibrium (FFR)
 };
 
 // |r^H A r| for each column r of R, A real.
@@ -390,10 +425,13 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
   for (size_t i = 0; i < res.modes.size(); ++i) shapes.col(i) = res.modes[i].shape;
   const Eigen::VectorXd potential = QuadraticForms(lin.K, shapes);
   const Eigen::VectorXd strain = QuadraticForms(lin.K_elastic, shapes);
+  const Eigen::VectorXd mass = QuadraticForms(lin.M, shapes);
   const EnergySplit split(model, q);
   for (size_t i = 0; i < res.modes.size(); ++i) {
     Mode& m = res.modes[i];
     m.energy = split(m.shape);
+    m.nodes = split.NodeMotions(m.shape);
+    m.generalized_mass = mass(i);
     m.type = TypeOf(m.energy);
     m.rigid = m.rigid || strain(i) < 0.01 * potential(i);
   }
@@ -406,12 +444,40 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
 ModesResult SolveRotorModes(const Model& model, const std::vector<Eigen::VectorXd>& q,
                             double omega, int count) {
   ModesResult all;
+  // Blades whose gravity in hub components is the same (gravity along the shaft, or none)
+  // at the same equilibrium have the same equations, hence the same modes: solved once, the
+  // others' modes copies (multiplicity 0) of the first's.
+  const auto hub_gravity = [&](int b) {
+    const double psi = BladeAzimuth(model, b);
+    return Eigen::Vector3d(Eigen::AngleAxisd(-psi, Eigen::Vector3d::UnitZ()) * model.rotor.gravity);
+  };
+  const auto same_blade = [&](int a, int b) {
+    return (hub_gravity(a) - hub_gravity(b)).norm() <= 1e-12 * model.rotor.gravity.norm() &&
+           (q[a] - q[b]).norm() <= 1e-12 * std::max(1.0, q[a].norm());
+  };
+  std::vector<std::pair<int, size_t>> distinct;  // blade, index of its first mode
   for (int b = 0; b < static_cast<int>(q.size()); ++b) {
+    const auto original = std::find_if(distinct.begin(), distinct.end(),
+                                       [&](const auto& d) { return same_blade(d.first, b); });
+    if (original != distinct.end()) {
+      const size_t first = original->second;
+      const size_t n = static_cast<size_t>(std::count_if(
+          all.modes.begin(), all.modes.end(), [&](const Mode& m) { return m.blade == original->first; }));
+      for (size_t i = first; i < first + n; ++i) {
+        Mode copy = all.modes[i];
+        ++all.modes[i].multiplicity;
+        copy.blade = b;
+        copy.multiplicity = 0;
+        all.modes.push_back(std::move(copy));
+      }
+      continue;
+    }
     ModesResult one = SolveModes(model, q[b], omega, count, b);
     if (!one.ok) {
       one.message += q.size() > 1 ? " (blade " + std::to_string(b + 1) + ")" : "";
       return one;
     }
+    distinct.emplace_back(b, all.modes.size());
     for (Mode& m : one.modes) all.modes.push_back(std::move(m));
     if (b == 0) all.M = std::move(one.M);
   }

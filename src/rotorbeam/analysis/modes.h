@@ -38,7 +38,18 @@ struct Mode {
   /// stiff blade, or a free hinge's motion at lambda = 0.
   bool rigid = false;
   Eigen::VectorXcd shape;       ///< free DOFs; largest nodal translation or rotation = 1
+  /// The motion of each node (row i: node i, the root's 0) in the floating frame's axes at
+  /// equilibrium, the hinges' rigid motion of the blade included: columns 0-2 the
+  /// translation du + sum_j n_j x (x - o_j) dbeta_j [m], 3-5 the rotation
+  /// dtheta + sum_j n_j dbeta_j [rad], for the shape as normalized.
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 6> nodes;
+  /// shape^H M shape [kg for a translation-normalized shape, kg m^2 for a rotation or hinge
+  /// angle]: the generalized (modal) mass of the normalized shape.
+  double generalized_mass = 0;
   int blade = 0;                ///< which blade of the rotor
+  /// Of a rotor's modes: the number of blades with this mode (identical blades at the same
+  /// equilibrium have the same modes), on the first blade's mode; 0 on the others' copies.
+  int multiplicity = 1;
   /// Re lambda [1/s]: the decay rate (negative) or growth rate of the mode.
   double real_part() const { return lambda.real(); }
   /// A real root (an overdamped motion, e.g. a lag hinge behind a strong damper): it decays
@@ -74,7 +85,8 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
 
 /// The rotor's modes: with the hub's rotation prescribed the blades are uncoupled, so the
 /// rotor's modes are each blade's (`count` per blade, about its equilibrium q[b]), merged and
-/// sorted by frequency; N identical blades give N copies of each frequency.
+/// sorted by frequency; N identical blades give N copies of each frequency, the first
+/// blade's with the `multiplicity` N, the others' 0.
 ModesResult SolveRotorModes(const Model& model, const std::vector<Eigen::VectorXd>& q,
                             double omega, int count);
 

@@ -44,6 +44,7 @@ nlohmann::json ToJson(const EquilibriumSummary& eq, const ModesResult& modes) {
          {"overdamped", m.overdamped()},
          {"type", ToString(m.type)},
          {"rigid", m.rigid},
+         {"generalized_mass", m.generalized_mass},
          {"blade", m.blade + 1},
          {"energy_fractions", Fractions(m.energy)}});
   }
@@ -56,9 +57,8 @@ namespace {
 nlohmann::json BranchJson(const CampbellResult& c, const CampbellBranch& b) {
   nlohmann::json per_rev = nlohmann::json::array(), fractions = nlohmann::json::array();
   for (size_t k = 0; k < c.omega.size(); ++k) {
-    const double rev_hz = std::abs(c.omega[k]) / (2 * std::numbers::pi);
-    per_rev.push_back(rev_hz > 0 ? nlohmann::json(b.frequency_hz[k] / rev_hz)
-                                 : nlohmann::json(nullptr));
+    per_rev.push_back(std::isnan(b.frequency_per_rev[k]) ? nlohmann::json(nullptr)
+                                                         : nlohmann::json(b.frequency_per_rev[k]));
     fractions.push_back(Fractions(b.energy[k]));
   }
   return {{"label", b.label},

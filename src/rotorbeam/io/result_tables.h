@@ -13,9 +13,20 @@ namespace rotorbeam {
 /// damping ratio.
 std::string CampbellCsv(const CampbellResult& c);
 
-/// Mode shapes at the nodes: per mode and node, the arc length and the real part of the
-/// translation along the axis, lag and flap directions (SpanBasisAt) and of the rotation
-/// about them (torsion = about the axis), the shape normalized to a largest DOF of 1.
+/// Mode shapes at the nodes (`modes --out`, mode_shapes.csv): per mode and node, the arc
+/// length and the real part of the node's motion in the hub-fixed directions along the axis,
+/// in the rotor plane across it (lag, toward the lead) and normal to it (flap, up)
+/// (SpanBasisAt), the hinges' rigid motion included (Mode::nodes); rotations as torsion
+/// (about the axis) and the slopes of the lag and flap translations. The shape normalized to
+/// a largest nodal translation [m], rotation [rad] or hinge angle [rad] of 1, with its
+/// generalized mass. Of identical blades' modes, each once, with its multiplicity.
 std::string ModeShapesCsv(const Model& model, const ModesResult& modes);
+
+/// The deformed blade at an equilibrium q (`equilibrium --out`, deflection.csv), per node:
+/// the arc length; the node's position in the hub frame, undeformed (hinges at zero) and
+/// deformed (the hinges at their angles and the elastic displacement) [m]; the elastic
+/// displacement and rotation relative to the floating frame, in its axes [m, rad]; and the
+/// elastic twist about the axis [deg].
+std::string DeflectionCsv(const Model& model, const Eigen::VectorXd& q);
 
 }  // namespace rotorbeam
