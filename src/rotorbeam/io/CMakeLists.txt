@@ -15,7 +15,7 @@ target_compile_definitions(rotorbeam_io PRIVATE ROTORBEAM_VERSION="${PROJECT_VER
 rotorbeam_warnings(rotorbeam_io)
 
 rotorbeam_test(io_test SOURCES test/case_reader_test.cc test/section_csv_test.cc
-               test/provenance_test.cc LIBS rotorbeam_io
+               test/provenance_test.cc test/radial_stations_test.cc LIBS rotorbeam_io
                DEFINITIONS ROTORBEAM_TEST_VERSION="${PROJECT_VERSION}")
 
 # BModes import: the library against BModes' own results and the published

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "rotorbeam/mbs/input_error.h"
+#include "rotorbeam/mbs/radial_axis.h"
 
 namespace rotorbeam {
 namespace {
@@ -75,12 +76,30 @@ constexpr double kArcLengthTol = 1e-9;       // of the axis length: s at the axi
 constexpr double kSymmetryTol = 1e-9;        // of max |entry| of a rigid-body inertia
 constexpr double kSemiDefiniteTol = 1e-12;   // of max |entry|, smallest inertia eigenvalue
 constexpr double kTurnBackTol = 1e-12;       // cosine of the angle between axis segments
+// Of the axis length: a last station (and a point mass) this near the tip is at the tip. The
+// length of a swept or bent axis is irrational, and a tip station copied to 7 significant
+// digits misses it by up to 5e-7 of it, which kArcLengthTol would refuse (SPEC.md).
+constexpr double kTipTol = 1e-6;
 
 constexpr std::string_view kFloatTag = "tag:yaml.org,2002:float";
 constexpr std::string_view kIntTag = "tag:yaml.org,2002:int";
 
 /// What a number must satisfy besides being finite.
 enum class Bound { any, non_negative, positive };
+
+/// The axis as stations refer to it: by arc length s, radius r or fraction of the radius r_R.
+struct AxisStations {
+  double length = 0.0;  // [m] arc length
+  RadialAxis radial;
+};
+
+/// Which of the station keys a row has; where a station's message points.
+std::string_view StationKey(const YAML::Node& row) {
+  for (std::string_view key : {"r", "r_R"}) {
+    if (row[std::string(key)].IsDefined()) return key;
+  }
+  return "s";
+}
 
 /// Reads `in` into `text`, stopping one block past `limit` bytes, so that a huge file (or
 /// an endless stream) is refused without being read whole; false when it is over the limit.
@@ -329,6 +348,8 @@ class DocumentProbe : public YAML::EventHandler {
   YAML::Mark root_mark_ = YAML::Mark::null_mark();
 };
 
+class Map;
+
 /// Reads one case; holds the file name every message is about.
 class Reader {
  public:
@@ -368,16 +389,18 @@ class Reader {
   std::vector<RootStep> ReadRoot(const YAML::Node& node, const std::string& path) const;
   RootStep ReadRootStep(const YAML::Node& node, const std::string& path) const;
   RigidBodySpec ReadRigidBody(const YAML::Node& node, const std::string& path) const;
-  BladeSpec ReadBlade(const YAML::Node& node, const std::string& path) const;
+  BladeSpec ReadBlade(const YAML::Node& node, const std::string& path,
+                      const std::vector<RootStep>& root) const;
   double ReadAxis(const YAML::Node& node, const std::string& path,
                   std::vector<AxisPoint>* axis) const;
   std::vector<SectionStation> ReadSections(const YAML::Node& node, const std::string& path,
-                                           double length) const;
-  SectionStation ReadSection(const YAML::Node& node, const std::string& path) const;
+                                           const AxisStations& axis) const;
+  SectionStation ReadSection(const YAML::Node& node, const std::string& path,
+                             const AxisStations& axis, bool last) const;
   std::vector<SectionStation> ReadSectionsFile(const YAML::Node& node, const std::string& path,
-                                               double length) const;
+                                               const AxisStations& axis) const;
   std::vector<PointMass> ReadPointMasses(const YAML::Node& node, const std::string& path,
-                                         double length) const;
+                                         const AxisStations& axis) const;
   std::vector<ExternalLoad> ReadLoads(const YAML::Node& node, const std::string& path,
                                       double length) const;
   TimeFunction ReadTimeFunction(const YAML::Node& node, const std::string& path) const;
@@ -386,6 +409,8 @@ class Reader {
                                               const std::string& path) const;
   ModelOptions ReadModel(const YAML::Node& node, const std::string& path) const;
   double ReadArcLength(const YAML::Node& node, const std::string& path, double length) const;
+  double ReadStation(const Map& m, const AxisStations& axis, double tip_tol,
+                     bool check_s_range) const;
 
   std::string file_;
   mutable std::vector<CaseInput> tables_;  // what ReadSectionsFile read (the reader is const)
@@ -451,6 +476,7 @@ class Map {
 
   std::string Path(std::string_view key) const { return Member(path_, key); }
   const std::vector<Entry>& entries() const { return entries_; }
+  const YAML::Node& node() const { return node_; }
 
  private:
   const Reader& reader_;
@@ -569,6 +595,68 @@ double Reader::ReadArcLength(const YAML::Node& node, const std::string& path, do
   return s;
 }
 
+/// The arc length of the station of `m` (a section row or a point mass), given by exactly one of
+/// s [m], r [m] (SPEC.md "Stations by radius") or r_R. Values within kArcLengthTol of the root
+/// or `tip_tol` of the tip (both of the axis length) are put there exactly. A radius must lie on
+/// the blade; an s only where `check_s_range` (the section list checks its own ends, in its
+/// own words).
+double Reader::ReadStation(const Map& m, const AxisStations& axis, double tip_tol,
+                           bool check_s_range) const {
+  const Map::Entry* given = nullptr;
+  for (const auto& entry : m.entries()) {
+    if (entry.key != "s" && entry.key != "r" && entry.key != "r_R") continue;
+    if (given != nullptr) {
+      Fail(entry.key_node, m.Path(entry.key),
+           fmt::format("expected exactly one of s, r, r_R (the station by arc length, radius or "
+                       "fraction of the radius), got both '{}' and '{}'",
+                       given->key, entry.key));
+    }
+    given = &entry;
+  }
+  if (given == nullptr) {
+    Fail(m.node(), m.Path("s"),
+         "missing the station: expected one of the keys s (arc length along the axis, m), r "
+         "(radius from the hub centre, m) or r_R (fraction of the blade's radius R)");
+  }
+  const std::string path = m.Path(given->key);
+  const double value = ReadNumber(given->value, path, Bound::any);
+  const double length = axis.length;
+  const RadialAxis& radial = axis.radial;
+  double s = value;
+  if (given->key != "s") {
+    if (const std::size_t k = radial.FirstTurnBack(); k != 0) {
+      Fail(given->value, path,
+           fmt::format("a station by {} needs an axis whose radius grows from point to point, "
+                       "but blade.axis[{}] is at r = {:.9g} m after r = {:.9g} m (the axis "
+                       "doubles back in x or runs across it); give s instead",
+                       given->key, k, radial.r[k], radial.r[k - 1]));
+    }
+    s = radial.ArcLength(given->key == "r" ? value : value * radial.radius());
+  }
+  if (std::abs(s) <= kArcLengthTol * length) s = 0.0;
+  if (std::abs(s - length) <= tip_tol * length) s = length;
+  if (s >= 0.0 && s <= length) return s;
+  const double r0 = radial.r.front(), radius = radial.radius();
+  if (given->key == "r") {
+    Fail(given->value, path,
+         fmt::format("expected a radius on the blade, from its root at r = {:.9g} m to its tip "
+                     "at R = {:.9g} m, got {}",
+                     r0, radius, Describe(given->value)));
+  }
+  if (given->key == "r_R") {
+    Fail(given->value, path,
+         fmt::format("expected a fraction of the radius R = {:.9g} m on the blade, from {:.9g} "
+                     "(its root) to 1 (its tip), got {}",
+                     radius, r0 / radius, Describe(given->value)));
+  }
+  if (check_s_range) {
+    Fail(given->value, path,
+         fmt::format("expected an arc length within the axis [0, {}], got {}", length,
+                     Describe(given->value)));
+  }
+  return s;
+}
+
 Case Reader::ReadCase(const std::string& yaml) const {
   const YAML::Mark nowhere = YAML::Mark::null_mark();
   if (yaml.size() > kMaxFileBytes) {
@@ -609,7 +697,7 @@ Case Reader::ReadCase(const std::string& yaml) const {
   if (const YAML::Node* name = top.Find("name")) c.name = ReadText(*name, top.Path("name"));
   c.rotor = ReadRotor(top.Required("rotor"), top.Path("rotor"));
   if (const YAML::Node* root = top.Find("root")) c.root = ReadRoot(*root, top.Path("root"));
-  c.blade = ReadBlade(top.Required("blade"), top.Path("blade"));
+  c.blade = ReadBlade(top.Required("blade"), top.Path("blade"), c.root);
   if (const YAML::Node* model = top.Find("model")) c.model = ReadModel(*model, top.Path("model"));
   return c;
 }
@@ -801,21 +889,25 @@ RigidBodySpec Reader::ReadRigidBody(const YAML::Node& node, const std::string& p
   return body;
 }
 
-BladeSpec Reader::ReadBlade(const YAML::Node& node, const std::string& path) const {
+BladeSpec Reader::ReadBlade(const YAML::Node& node, const std::string& path,
+                            const std::vector<RootStep>& root) const {
   const Map m(*this, node, path,
               {"axis", "sections", "sections_file", "point_masses", "loads", "mesh"},
               "a map with the keys axis, sections (or sections_file), point_masses, loads, mesh");
   BladeSpec blade;
-  const double length = ReadAxis(m.Required("axis"), m.Path("axis"), &blade.axis);
+  AxisStations axis;
+  axis.length = ReadAxis(m.Required("axis"), m.Path("axis"), &blade.axis);
+  axis.radial = MakeRadialAxis(root, blade.axis, file_);
+  const double length = axis.length;
   const YAML::Node* file = m.Find("sections_file");
   if (file != nullptr && m.Find("sections") != nullptr) {
     Fail(*file, m.Path("sections_file"), "expected sections or sections_file, not both");
   }
   blade.sections = file != nullptr
-                       ? ReadSectionsFile(*file, m.Path("sections_file"), length)
-                       : ReadSections(m.Required("sections"), m.Path("sections"), length);
+                       ? ReadSectionsFile(*file, m.Path("sections_file"), axis)
+                       : ReadSections(m.Required("sections"), m.Path("sections"), axis);
   if (const YAML::Node* n = m.Find("point_masses")) {
-    blade.point_masses = ReadPointMasses(*n, m.Path("point_masses"), length);
+    blade.point_masses = ReadPointMasses(*n, m.Path("point_masses"), axis);
   }
   if (const YAML::Node* n = m.Find("loads")) blade.loads = ReadLoads(*n, m.Path("loads"), length);
   blade.mesh = ReadMesh(m.Required("mesh"), m.Path("mesh"), length);
@@ -880,7 +972,7 @@ double Reader::ReadAxis(const YAML::Node& node, const std::string& path,
 /// `blade.sections_file`: a CSV table (section_csv.h), relative to the case file's folder.
 std::vector<SectionStation> Reader::ReadSectionsFile(const YAML::Node& node,
                                                      const std::string& path,
-                                                     double length) const {
+                                                     const AxisStations& axis) const {
   const std::string name = ReadText(node, path);
   const std::filesystem::path csv =
       std::filesystem::path(file_).parent_path() / std::filesystem::path(name);
@@ -907,20 +999,23 @@ std::vector<SectionStation> Reader::ReadSectionsFile(const YAML::Node& node,
     table.Fail(e.mark, path, fmt::format("cannot read the table: {}", e.msg));
   }
   if (!rows.IsSequence()) table.Fail(YAML::Mark::null_mark(), path, "expected rows of stations");
-  return table.ReadSections(rows, path, length);
+  return table.ReadSections(rows, path, axis);
 }
 
-SectionStation Reader::ReadSection(const YAML::Node& node, const std::string& path) const {
+SectionStation Reader::ReadSection(const YAML::Node& node, const std::string& path,
+                                  const AxisStations& axis, bool last) const {
   const Map m(*this, node, path,
               {"s", "I00", "I10", "I01", "I20", "I02", "I11", "EA", "EI_flap", "EI_lag", "EI_cross",
-               "GJ", "tension_center", "shear_center", "EA_polar", "GA"},
-              "a section station (a map with the keys s, I00, EA, EI_flap, EI_lag, GJ, ...)");
+               "GJ", "tension_center", "shear_center", "EA_polar", "GA", "r", "r_R"},
+              "a section station (a map with the keys s (or r or r_R), I00, EA, EI_flap, EI_lag, "
+              "GJ, ...)");
   const auto optional = [&](std::string_view key, Bound bound) {
     const YAML::Node* n = m.Find(key);
     return n == nullptr ? 0.0 : ReadNumber(*n, m.Path(key), bound);
   };
   SectionStation st;
-  st.s = ReadNumber(m.Required("s"), m.Path("s"), Bound::any);
+  // Only the last station snaps to the tip with kTipTol: one before it so near is a jump.
+  st.s = ReadStation(m, axis, last ? kTipTol : kArcLengthTol, false);
   st.I00 = ReadNumber(m.Required("I00"), m.Path("I00"), Bound::positive);
   st.I10 = optional("I10", Bound::any);
   st.I01 = optional("I01", Bound::any);
@@ -973,18 +1068,16 @@ SectionStation Reader::ReadSection(const YAML::Node& node, const std::string& pa
 }
 
 std::vector<SectionStation> Reader::ReadSections(const YAML::Node& node, const std::string& path,
-                                                 double length) const {
+                                                 const AxisStations& axis) const {
   CheckList(node, path, 1, kMaxSections, "section stations");
   std::vector<SectionStation> sections;
   sections.reserve(node.size());
-  const double tol = kArcLengthTol * length;
-  const auto s_node = [&](std::size_t i) { return node[i]["s"]; };
-  const auto s_path = [&](std::size_t i) { return Index(path, i) + ".s"; };
+  const double length = axis.length;
+  // A station's message points at the key it was given by (s, r or r_R).
+  const auto s_node = [&](std::size_t i) { return node[i][std::string(StationKey(node[i]))]; };
+  const auto s_path = [&](std::size_t i) { return Member(Index(path, i), StationKey(node[i])); };
   for (std::size_t i = 0; i < node.size(); ++i) {
-    SectionStation st = ReadSection(node[i], Index(path, i));
-    // Stations meant to be at an end of the axis are put there exactly.
-    if (std::abs(st.s) <= tol) st.s = 0.0;
-    if (std::abs(st.s - length) <= tol) st.s = length;
+    const SectionStation st = ReadSection(node[i], Index(path, i), axis, i + 1 == node.size());
     if (i > 0 && st.s < sections[i - 1].s) {
       Fail(s_node(i), s_path(i),
            fmt::format("expected stations sorted by s (non-decreasing), got s = {} after s = {}",
@@ -1048,15 +1141,15 @@ std::vector<SectionStation> Reader::ReadSections(const YAML::Node& node, const s
 }
 
 std::vector<PointMass> Reader::ReadPointMasses(const YAML::Node& node, const std::string& path,
-                                               double length) const {
+                                               const AxisStations& axis) const {
   CheckList(node, path, 0, kMaxPointMasses, "point masses");
   std::vector<PointMass> masses;
   masses.reserve(node.size());
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const Map m(*this, node[i], Index(path, i), {"s", "mass", "offset"},
-                "a point mass (a map with the keys s, mass, offset)");
+    const Map m(*this, node[i], Index(path, i), {"s", "mass", "offset", "r", "r_R"},
+                "a point mass (a map with the keys s (or r or r_R), mass, offset)");
     PointMass pm;
-    pm.s = ReadArcLength(m.Required("s"), m.Path("s"), length);
+    pm.s = ReadStation(m, axis, kTipTol, true);
     pm.mass = ReadNumber(m.Required("mass"), m.Path("mass"), Bound::positive);
     if (const YAML::Node* n = m.Find("offset")) pm.offset = ReadVector<3>(*n, m.Path("offset"));
     masses.push_back(pm);

@@ -12,9 +12,9 @@
 namespace rotorbeam {
 namespace {
 
-constexpr std::array<std::string_view, 13> kScalars = {
-    "s", "I00", "I10", "I01", "I20", "I02", "I11", "EA", "EI_flap", "EI_lag", "EI_cross", "GJ",
-    "EA_polar"};
+constexpr std::array<std::string_view, 15> kScalars = {
+    "s", "r", "r_R", "I00", "I10", "I01", "I20", "I02",
+    "I11", "EA", "EI_flap", "EI_lag", "EI_cross", "GJ", "EA_polar"};
 // Two-component keys of SPEC.md and their column names.
 constexpr std::array<std::string_view, 3> kVectors = {"tension_center", "shear_center", "GA"};
 
@@ -68,8 +68,8 @@ std::string SectionCsvToYaml(const std::string& csv, const std::string& csv_path
           known |= f == std::string(v) + "_xi" || f == std::string(v) + "_eta";
         if (!known) {
           throw InputError(csv_path, key_path, fmt::format(
-              "unknown column '{}' in the header (expected section keys: s, I00, I10, I01, "
-              "I20, I02, I11, EA, EI_flap, EI_lag, EI_cross, GJ, EA_polar, tension_center_xi, "
+              "unknown column '{}' in the header (expected section keys: s, r, r_R, I00, I10, "
+              "I01, I20, I02, I11, EA, EI_flap, EI_lag, EI_cross, GJ, EA_polar, tension_center_xi, "
               "tension_center_eta, shear_center_xi, shear_center_eta, GA_xi, GA_eta)", f),
               number, 1);
         }

@@ -100,10 +100,9 @@ Model BuildModel(const Case& c) {
   m.rotor = c.rotor;
   m.options = c.model;
   m.chain = MakeRootChain(c.root, c.source);
-  const std::vector<double> zero(m.chain.hinges.size(), 0.0);
-  const ChainState<double> pose = EvaluateChain<double>(m.chain, {}, zero, zero, zero);
-  m.R_HF = pose.ffr.R;
-  m.p_HF = pose.ffr.p;
+  const ZeroAnglePose pose = PoseAtZeroAngles(m.chain);
+  m.R_HF = pose.R;
+  m.p_HF = pose.p;
 
   const Polyline axis(c.blade.axis);
   const SectionTable table(c.blade.sections);

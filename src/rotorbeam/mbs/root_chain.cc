@@ -64,4 +64,10 @@ RootChain MakeRootChain(const std::vector<RootStep>& root, const std::string& so
   return chain;
 }
 
+ZeroAnglePose PoseAtZeroAngles(const RootChain& chain) {
+  const std::vector<double> zero(chain.hinges.size(), 0.0);
+  const ChainState<double> state = EvaluateChain<double>(chain, {}, zero, zero, zero);
+  return {state.ffr.R, state.ffr.p};
+}
+
 }  // namespace rotorbeam

@@ -136,4 +136,12 @@ ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
   return out;
 }
 
+/// The pose of the blade's floating frame in the hub frame with every hinge angle zero: the
+/// undeformed geometry that the model is built in and that stations by radius refer to.
+struct ZeroAnglePose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  ///< FFR components -> hub components
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();      ///< [m] FFR origin in the hub frame
+};
+ZeroAnglePose PoseAtZeroAngles(const RootChain& chain);
+
 }  // namespace rotorbeam

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "rotorbeam/io/case_reader.h"
 #include "rotorbeam/mbs/input_error.h"
@@ -72,6 +74,25 @@ class SectionTable : public ::testing::Test {
 
   std::filesystem::path dir_;
 };
+
+// Stations by radius: the axis starts at the hub centre, so R = 2 m.
+TEST_F(SectionTable, TakesStationsByFractionOfTheRadius) {
+  const Case yaml = ReadCaseString(With(kSections), "inline.yaml");
+  std::string table = kTable;
+  table.replace(table.find("s, I00"), 1, "r_R");
+  for (const auto& [from, to] : {std::pair{"\n1.2, 2,", "\n0.6, 2,"},
+                                 {"\n1.2, 1.5,", "\n0.6, 1.5,"}, {"\n2, 1,", "\n1, 1,"}}) {
+    table.replace(table.find(from), std::string_view(from).size(), to);
+  }
+  const Case csv = ReadCaseFile(Write(table));
+  ASSERT_EQ(csv.blade.sections.size(), yaml.blade.sections.size());
+  for (size_t i = 0; i < yaml.blade.sections.size(); ++i) {
+    EXPECT_NEAR(csv.blade.sections[i].s, yaml.blade.sections[i].s, 1e-15) << i;
+  }
+  const InputError e = ErrorOf(table.replace(table.find("\n1, 1,"), 6, "\n1.1, 1,"));
+  EXPECT_EQ(e.key_path(), "blade.sections_file[3].r_R");
+  EXPECT_EQ(e.line(), 7);
+}
 
 TEST_F(SectionTable, GivesTheStationsOfTheSameDataInYaml) {
   const Case yaml = ReadCaseString(With(kSections), "inline.yaml");
