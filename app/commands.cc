@@ -37,14 +37,15 @@ void WriteJson(const AnalysisOptions& opt, const nlohmann::json& j) {
 }
 
 // The campbell JSON, streamed branch by branch to `path` ("-" = stdout), renamed when complete.
-void WriteCampbellFile(const std::string& path, const CampbellResult& r, const Case& c) {
+void WriteCampbellFile(const std::string& path, const CampbellResult& r, const Case& c,
+                       const std::vector<std::string>& warnings) {
   if (path == "-") {
-    WriteCampbellJson(r, c.inputs, std::cout);
+    WriteCampbellJson(r, c.inputs, warnings, std::cout);
     std::cout.flush();
     return;
   }
   AtomicFileStream file(path);
-  WriteCampbellJson(r, c.inputs, file.stream());
+  WriteCampbellJson(r, c.inputs, warnings, file.stream());
   file.Commit();
 }
 
@@ -56,10 +57,18 @@ EquilibriumOptions NewtonOptions(const AnalysisOptions& opt) {
 
 }  // namespace
 
-void WarnIfUnhealthy(const Case& c, const Model& m) {
-  for (const std::string& w : CheckNumericalHealth(c, m)) {
+std::vector<std::string> WarnIfUnhealthy(const Case& c, const Model& m) {
+  const std::vector<std::string> warnings = CheckNumericalHealth(c, m);
+  for (const std::string& w : warnings) {
     std::cerr << "rotorbeam: warning: " << c.source << ": " << w << "\n";
   }
+  return warnings;
+}
+
+nlohmann::json JsonResult(nlohmann::json result, const Case& c,
+                          const std::vector<std::string>& warnings) {
+  result["warnings"] = warnings;
+  return WithProvenance(std::move(result), c.inputs);
 }
 
 Case LoadCase(const std::string& path, const AnalysisOptions& opt) {
@@ -90,7 +99,7 @@ int RunCheck(const std::string& path) {
 int RunEquilibrium(const std::string& path, const AnalysisOptions& opt) {
   const Case c = LoadCase(path, opt);
   const Model m = BuildModel(c);
-  WarnIfUnhealthy(c, m);
+  const std::vector<std::string> warnings = WarnIfUnhealthy(c, m);
   const EquilibriumResult eq = SolveEquilibrium(m, c.rotor.omega, NewtonOptions(opt));
   if (!eq.converged) {
     std::cerr << "rotorbeam: " << eq.message << "\n";
@@ -98,14 +107,14 @@ int RunEquilibrium(const std::string& path, const AnalysisOptions& opt) {
   }
   const EquilibriumSummary s = Summarize(m, eq);
   Say(opt, FormatEquilibrium(s));
-  WriteJson(opt, WithProvenance(ToJson(s), c.inputs));
+  WriteJson(opt, JsonResult(ToJson(s), c, warnings));
   return 0;
 }
 
 int RunModes(const std::string& path, const AnalysisOptions& opt) {
   const Case c = LoadCase(path, opt);
   const Model m = BuildModel(c);
-  WarnIfUnhealthy(c, m);
+  const std::vector<std::string> warnings = WarnIfUnhealthy(c, m);
   const std::vector<EquilibriumResult> eqs =
       SolveRotorEquilibrium(m, c.rotor.omega, NewtonOptions(opt));
   if (!eqs.back().converged) {
@@ -122,7 +131,7 @@ int RunModes(const std::string& path, const AnalysisOptions& opt) {
   }
   const EquilibriumSummary s = Summarize(m, eq);
   Say(opt, FormatEquilibrium(s) + FormatModes(modes, c.rotor.omega, c.rotor.blades));
-  WriteJson(opt, WithProvenance(ToJson(s, modes), c.inputs));
+  WriteJson(opt, JsonResult(ToJson(s, modes), c, warnings));
   if (!opt.out.empty()) {  // mode shapes: table and picture
     std::filesystem::create_directories(opt.out);
     const std::string csv = opt.out + "/mode_shapes.csv";
@@ -178,10 +187,11 @@ int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt)
   }
   g_interrupted = false;
   const auto previous = std::signal(SIGINT, OnCampbellInterrupt);
+  std::vector<std::string> warnings;
   for (auto& [sf, result] : runs) {
     c.model.shape_functions = sf;
     const Model m = BuildModel(c);
-    if (&result == &runs.front().second) WarnIfUnhealthy(c, m);
+    if (&result == &runs.front().second) warnings = WarnIfUnhealthy(c, m);
     result = SolveCampbell(
         m, omega, opt.mode_count, [&](int done, int all) { Progress(opt, "campbell", done, all); },
         [] { return !g_interrupted.load(); }, NewtonOptions(opt));
@@ -196,7 +206,7 @@ int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt)
   if (runs.front().second.interrupted) runs.resize(1);
   const CampbellResult& main = runs.front().second;
   if (!opt.quiet) Say(opt, CampbellTable(main));
-  if (!opt.json.empty()) WriteCampbellFile(opt.json, main, c);
+  if (!opt.json.empty()) WriteCampbellFile(opt.json, main, c, warnings);
   if (!opt.out.empty()) {
     std::filesystem::create_directories(opt.out);
     std::vector<std::string> args = {"campbell"};
@@ -204,7 +214,7 @@ int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt)
       const std::string name = runs[i].first == ShapeFunctions::complemented ? "complemented"
                                                                               : "translational";
       const std::string file = opt.out + "/campbell" + (i ? "_" + name : "") + ".json";
-      WriteCampbellFile(file, runs[i].second, c);
+      WriteCampbellFile(file, runs[i].second, c, warnings);
       args.insert(args.end(), {"--input", file, "--label", "S " + name});
     }
     WriteFileAtomically(opt.out + "/campbell.csv", CampbellCsv(main));

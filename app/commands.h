@@ -2,6 +2,7 @@
 // The CLI's commands (SPEC.md "Command line"). Each returns the process exit status;
 // bad input throws InputError (exit 2), a failed computation returns 1.
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,8 +53,14 @@ struct SimulateOptions {
 /// Reads a case and applies the command-line overrides.
 Case LoadCase(const std::string& path, const AnalysisOptions& opt);
 
-/// Prints the numerical health warnings of the model (analysis/numerical_health.h) on stderr.
-void WarnIfUnhealthy(const Case& c, const Model& m);
+/// Prints the warnings of the model (analysis/numerical_health.h) on stderr and returns them,
+/// for the JSON result's `warnings`.
+std::vector<std::string> WarnIfUnhealthy(const Case& c, const Model& m);
+
+/// `result` as a --json file holds it: with "warnings" (every command's, [] when there are
+/// none) and "provenance".
+nlohmann::json JsonResult(nlohmann::json result, const Case& c,
+                          const std::vector<std::string>& warnings);
 
 int RunCheck(const std::string& path);
 int RunEquilibrium(const std::string& path, const AnalysisOptions& opt);

@@ -32,7 +32,7 @@ extern "C" void OnInterrupt(int) { g_interrupted = true; }
 int RunSimulate(const std::string& path, const AnalysisOptions& opt, const SimulateOptions& sopt) {
   const Case c = LoadCase(path, opt);
   const Model m = BuildModel(c);
-  WarnIfUnhealthy(c, m);
+  const std::vector<std::string> warnings = WarnIfUnhealthy(c, m);
   SimulationOptions so;
   so.t_end = sopt.t_end;
   so.dt = sopt.dt;
@@ -99,11 +99,11 @@ int RunSimulate(const std::string& path, const AnalysisOptions& opt, const Simul
   // What was completed is kept; an unfinished run is marked so in the JSON and said on stderr.
   if (csv && (r.ok || r.interrupted || r.t_reached > 0)) csv->Commit();
   if (json && opt.json == "-") {
-    json->Write(r, c.inputs, std::cout);
+    json->Write(r, c.inputs, warnings, std::cout);
     std::cout.flush();
   } else if (json) {
     AtomicFileStream file(opt.json);
-    json->Write(r, c.inputs, file.stream());
+    json->Write(r, c.inputs, warnings, file.stream());
     file.Commit();
   }
   if (!opt.quiet) {

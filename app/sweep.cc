@@ -23,7 +23,6 @@
 #include "rotorbeam/analysis/equilibrium_summary.h"
 #include "rotorbeam/analysis/modes.h"
 #include "rotorbeam/io/atomic_file.h"
-#include "rotorbeam/io/provenance.h"
 #include "rotorbeam/io/result_json.h"
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/model.h"
@@ -274,6 +273,7 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
             : ParseRange(sopt.omega_range, {.name = "--omega-range", .unit = "rad/s", .lo = 0,
                                             .hi = 1e6, .max_count = kMaxPoints});
   Case c = LoadCase(path, opt);
+  const std::vector<std::string> warnings = WarnIfUnhealthy(c, BuildModel(c));
   PitchInput pin;
   if (pitch) {
     pin = FindPitchInput(c);
@@ -330,7 +330,9 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
   text += SweepTable(main, heading, sopt.mode_count);
   Say(opt, text);
   if (!opt.json.empty())
-    WriteFileAtomically(opt.json, WithProvenance(SweepJson(main, parameter, values, input), c.inputs).dump(2) + "\n");
+    WriteFileAtomically(opt.json,
+                        JsonResult(SweepJson(main, parameter, values, input), c, warnings).dump(2) +
+                            "\n");
   if (!opt.out.empty()) {
     std::filesystem::create_directories(opt.out);
     WriteFileAtomically(opt.out + "/sweep.csv", SweepCsv(main, parameter, sopt.mode_count));
@@ -338,7 +340,9 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
     for (size_t i = 0; i < runs.size(); ++i) {
       const std::string name = Name(runs[i].shape_functions);
       const std::string file = opt.out + "/sweep" + (i ? "_" + name : "") + ".json";
-      WriteFileAtomically(file, WithProvenance(SweepJson(runs[i], parameter, values, input), c.inputs).dump(1) + "\n");
+      WriteFileAtomically(
+          file, JsonResult(SweepJson(runs[i], parameter, values, input), c, warnings).dump(1) +
+                    "\n");
       args.insert(args.end(), {"--input", file, "--label", "S " + name});
     }
     args.insert(args.end(),

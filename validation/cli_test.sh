@@ -239,5 +239,46 @@ expect_exit 2 "simulate bad --model" "$exe" simulate "$src/cases/spin_up.yaml" -
 expect_exit 0 "check" "$exe" check "$src/cases/propeller_moment.yaml"
 expect_exit 0 "demo" "$exe" demo --quiet
 
+# 9. Plausibility warnings: on stderr and in the JSON's `warnings`, the analysis still run;
+# none for the example cases.
+python3 - "$exe" "$src" "$work" <<'PY' || fail "plausibility warnings"
+import json, pathlib, subprocess, sys
+exe, src, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+base = (src / "cases/twisted_blade.yaml").read_text()
+
+def edit(text, old, new):
+    assert old in text, old
+    return text.replace(old, new)
+
+def run(name, text, *args):
+    case = work / f"{name}.yaml"
+    case.write_text(text)
+    out = work / f"{name}.json"
+    p = subprocess.run([exe, "equilibrium", str(case), "--json", str(out), "--quiet", *args],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, (name, p.stderr)
+    return p.stderr, json.loads(out.read_text())["warnings"]
+
+cases = {
+    "angle": (edit(base, "angle_deg: 6.0", "angle_deg: 400.0"), [],
+              "root[1].angle_deg = 400 degrees is more than a full turn"),
+    "mach": (base, ["--omega", "70"], "an rpm entered as rad/s?"),
+    "torsion": (edit(base, "I10: 0.05, I20: 0.25, I02: 0.01", "I10: 0, I20: 0, I02: 0"), [],
+                "no torsional inertia"),
+    "jump": (edit(base, "s: 5.0, I00: 10.0", "s: 5.0, I00: 2.0e4"), [],
+             "blade.sections[1].I00 = 20000 and blade.sections[0].I00 = 10 differ"),
+}
+for name, (text, args, message) in cases.items():
+    stderr, warnings = run(name, text, *args)
+    assert "rotorbeam: warning: " in stderr and message in stderr, (name, stderr)
+    assert any(message in w for w in warnings), (name, warnings)
+for case in sorted((src / "cases").glob("*.yaml")):
+    out = work / "example.json"
+    p = subprocess.run([exe, "equilibrium", str(case), "--json", str(out), "--quiet"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0 and "warning" not in p.stderr, (case, p.stderr)
+    assert json.loads(out.read_text())["warnings"] == [], case
+PY
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -78,13 +78,14 @@ nlohmann::json ToJson(const CampbellResult& c) {
 }
 
 void WriteCampbellJson(const CampbellResult& c, const std::vector<CaseInput>& inputs,
-                       std::ostream& out) {
+                       const std::vector<std::string>& warnings, std::ostream& out) {
   out << "{\n \"omega\": " << nlohmann::json(c.omega).dump() << ",\n \"modes\": [";
   for (size_t i = 0; i < c.branches.size(); ++i) {
     out << (i ? ",\n  " : "\n  ") << BranchJson(c, c.branches[i]).dump();
   }
   out << "\n ],\n \"completed\": " << nlohmann::json(!c.interrupted).dump()
       << ",\n \"interrupted\": " << nlohmann::json(c.interrupted).dump()
+      << ",\n \"warnings\": " << nlohmann::json(warnings).dump()
       << ",\n \"provenance\": " << ProvenanceJson(inputs).dump() << "\n}\n";
 }
 

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "rotorbeam/analysis/campbell.h"
@@ -21,9 +22,10 @@ nlohmann::json ToJson(const EquilibriumSummary& eq, const ModesResult& modes);
 /// by Ctrl-C: the speeds completed, "completed": false).
 nlohmann::json ToJson(const CampbellResult& c);
 
-/// WithProvenance(ToJson(c), inputs), written to `out` one branch at a time, so that the JSON
-/// of a long sweep is never held whole in memory (the CLI's `campbell --json`).
+/// WithProvenance(ToJson(c), inputs) with "warnings" (analysis/numerical_health.h), written to
+/// `out` one branch at a time, so that the JSON of a long sweep is never held whole in memory
+/// (the CLI's `campbell --json`).
 void WriteCampbellJson(const CampbellResult& c, const std::vector<CaseInput>& inputs,
-                       std::ostream& out);
+                       const std::vector<std::string>& warnings, std::ostream& out);
 
 }  // namespace rotorbeam

@@ -132,7 +132,7 @@ void SimulationJson::Add(const SimulationSample& s) {
 }
 
 void SimulationJson::Write(const SimulationResult& r, const std::vector<CaseInput>& inputs,
-                           std::ostream& out) const {
+                           const std::vector<std::string>& warnings, std::ostream& out) const {
   // The members of a blade's object, from its spill file (`in`: the indentation).
   const auto blade = [&](const Spill& f, const std::string& in) {
     const std::size_t nh = hinge_names_.size(), energies = kHinges + nh;
@@ -180,6 +180,7 @@ void SimulationJson::Write(const SimulationResult& r, const std::vector<CaseInpu
                             {"newton_iterations", r.iterations},
                             {"factorizations", r.factorizations},
                             {"model", r.model},
+                            {"warnings", warnings},
                             {"provenance", ProvenanceJson(inputs)}};
   if (!r.ok) outcome["message"] = r.message;
   bool first = true;
@@ -193,8 +194,12 @@ void SimulationJson::Write(const SimulationResult& r, const std::vector<CaseInpu
 nlohmann::json SimulationJson::Finish(const SimulationResult& r,
                                       const std::vector<CaseInput>& inputs) const {
   std::ostringstream text;
-  Write(r, inputs, text);
-  return nlohmann::json::parse(text.str());
+  Write(r, inputs, {}, text);
+  // The Python package does not run the plausibility checks: no `warnings` rather than an
+  // empty list that would say there are none.
+  nlohmann::json j = nlohmann::json::parse(text.str());
+  j.erase("warnings");
+  return j;
 }
 
 }  // namespace rotorbeam

@@ -36,10 +36,11 @@ class SimulationJson {
 
   /// Throws std::runtime_error when a temporary file cannot be written (disk full).
   void Add(const SimulationSample& s);
-  /// Writes the document to `out`; `inputs` are the case's files (Case::inputs).
+  /// Writes the document to `out`; `inputs` are the case's files (Case::inputs), `warnings`
+  /// the model's (analysis/numerical_health.h).
   void Write(const SimulationResult& r, const std::vector<CaseInput>& inputs,
-             std::ostream& out) const;
-  /// The same document in memory (the Python package's to_dict()).
+             const std::vector<std::string>& warnings, std::ostream& out) const;
+  /// The same document in memory, without "warnings" (the Python package's to_dict()).
   nlohmann::json Finish(const SimulationResult& r, const std::vector<CaseInput>& inputs) const;
 
  private:
