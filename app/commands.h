@@ -39,14 +39,19 @@ struct SweepOptions {
   bool overlay_shape_functions = false;  ///< also sweep with the other S, overlaid
 };
 
+/// `simulate --from`: where the time integration starts.
+enum class InitialState { equilibrium, undeformed };
+/// `simulate --model`: full (nonlinear) or modal (linear, reduced: modal_model.h).
+enum class SimulationModel { full, modal };
+
 /// `simulate` options (SPEC.md: --t-end, --dt, --from).
 struct SimulateOptions {
   double t_end = 1.0;          ///< [s]
   double dt = 1e-3;            ///< output interval [s]
-  std::string from = "equilibrium";  ///< equilibrium | undeformed
+  InitialState from = InitialState::equilibrium;  ///< at the initial speed
   double rho_inf = 0.9;        ///< generalized-alpha spectral radius
   int substeps = 1;            ///< integration steps per output interval
-  std::string model = "full";  ///< full (nonlinear) | modal (reduced, modal_model.h)
+  SimulationModel model = SimulationModel::full;
   int modal_modes = 10;        ///< modes per blade of the modal model
 };
 

@@ -38,14 +38,14 @@ int RunSimulate(const std::string& path, const AnalysisOptions& opt, const Simul
   so.dt = sopt.dt;
   so.substeps = sopt.substeps;
   so.rho_inf = sopt.rho_inf;
-  so.from_equilibrium = sopt.from == "equilibrium";
+  so.from_equilibrium = sopt.from == InitialState::equilibrium;
   so.equilibrium.max_iterations = opt.max_iterations;
 
   // --model modal: the reduced model about the equilibrium (modal_model.h), built before the
   // run's clock starts; its setup time is said on the console.
   std::optional<ModalModel> modal;
   double setup = 0;
-  if (sopt.model == "modal") {
+  if (sopt.model == SimulationModel::modal) {
     CheckModalRequest(c, m, so.from_equilibrium, sopt.modal_modes);
     const auto t0 = std::chrono::steady_clock::now();
     ModalOptions mo;

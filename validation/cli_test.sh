@@ -239,7 +239,64 @@ expect_exit 2 "simulate bad --model" "$exe" simulate "$src/cases/spin_up.yaml" -
 expect_exit 0 "check" "$exe" check "$src/cases/propeller_moment.yaml"
 expect_exit 0 "demo" "$exe" demo --quiet
 
-# 9. Plausibility warnings: on stderr and in the JSON's `warnings`, the analysis still run;
+# 9. Choices by name only: CLI11 would read an enum's number (`--shape-functions 1` was
+# translational).
+expect_exit 2 "--shape-functions 1" "$exe" modes "$src/cases/propeller_moment.yaml" --shape-functions 1
+expect_exit 2 "--from 0" "$exe" simulate "$src/cases/spin_up.yaml" --from 0
+expect_exit 2 "--model 1" "$exe" simulate "$src/cases/spin_up.yaml" --model 1
+expect_exit 0 "--shape-functions translational" "$exe" equilibrium \
+    "$src/cases/propeller_moment.yaml" --shape-functions translational --quiet
+
+# 10. --help is the manual: each command's help names every option, a number's unit or
+# default, choices by name, nothing of the parser's (`ENUM:value in {complemented->0,...}`);
+# `rotorbeam --help` holds every command's.
+"$exe" --help >"$work/help_all" 2>&1 || fail "--help: exit status"
+while read -r cmd options; do
+  [ -z "$cmd" ] && continue
+  if ! "$exe" "$cmd" --help >"$work/help" 2>&1; then fail "$cmd --help: exit status"; continue; fi
+  pass
+  python3 - "$work/help" "$work/help_all" "$cmd" $options <<'PY' || fail "$cmd --help"
+import re, sys
+text, full, cmd, options = open(sys.argv[1]).read(), open(sys.argv[2]).read(), sys.argv[3], sys.argv[4:]
+for bad in ("->", "ENUM", "TEXT", "FLOAT", "INT", " in [", " in {"):
+    assert bad not in text, f"{cmd} --help shows '{bad}':\n{text}"
+# An option's line: its names, one space and its value (a metavariable: W, N, FILE,
+# START:STOP:COUNT, a|b) if it takes one, CLI11's Needs: or Excludes:, then its description
+# after the padding (on the next line when all that is too long).
+lines, rows = {}, text.splitlines()
+for i, line in enumerate(rows):
+    m = re.match(r"^  (-\S+)(?: (\S+))?(?: (?:Needs|Excludes): -\S+(?: -\S+)*)?(?:\s{2,}(.*))?$",
+                 line)
+    if m:
+        description = m.group(3) if m.group(3) is not None else rows[i + 1].strip()
+        for name in m.group(1).split(","):
+            lines[name] = (m.group(2), description)
+for option in options:
+    assert option in lines, f"{cmd} --help lacks {option}:\n{text}"
+    value, description = lines[option]
+    if value is None:
+        continue  # a flag
+    if value in ("W", "N", "T", "DT", "RHO", "START:STOP:COUNT"):  # a number
+        assert re.search(r"\[[^\]]+\]|default", description), \
+            f"{cmd} {option}: no unit or default: {description}"
+    else:  # a file, a folder, a choice
+        assert "default" in description, f"{cmd} {option}: no default: {description}"
+    assert option in full, f"rotorbeam --help lacks {cmd} {option}"
+assert f"rotorbeam {cmd}" in full, f"rotorbeam --help lacks the command {cmd}"
+PY
+done <<'EOF'
+demo --out --quiet
+check
+equilibrium --omega --shape-functions --json --out --quiet --max-iterations
+modes --omega --shape-functions --json --out --quiet --max-iterations --modes
+campbell --omega --shape-functions --json --out --quiet --max-iterations --modes --omega-range --per-rev --overlay-shape-functions --reference
+sweep --omega --shape-functions --json --out --quiet --max-iterations --pitch --omega-range --modes --overlay-shape-functions
+simulate --omega --shape-functions --json --out --quiet --max-iterations --t-end --dt --from --rho-inf --substeps --model --modal-modes
+import-bmodes --output
+EOF
+grep -q "complemented|translational" "$work/help_all" || fail "--help: the shape-function choices by name"
+
+# 11. Plausibility warnings: on stderr and in the JSON's `warnings`, the analysis still run;
 # none for the example cases.
 python3 - "$exe" "$src" "$work" <<'PY' || fail "plausibility warnings"
 import json, pathlib, subprocess, sys
