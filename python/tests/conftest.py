@@ -32,7 +32,11 @@ def cli():
         proc = subprocess.run([binary, *map(str, args), "--quiet", "--json", str(out)],
                               capture_output=True, text=True, timeout=600)
         assert proc.returncode == 0, proc.stderr
-        return json.loads(out.read_text(encoding="utf-8"))
+        result = json.loads(out.read_text(encoding="utf-8"))
+        # The package does not run the plausibility checks (analysis/numerical_health.h): its
+        # to_dict() has no "warnings", so they are left out of the comparison.
+        assert isinstance(result.pop("warnings"), list)
+        return result
 
     run.binary = binary
     return run
