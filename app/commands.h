@@ -2,6 +2,7 @@
 // The CLI's commands (docs/cli.md). Each returns the process exit status;
 // bad input throws InputError (exit 2), a failed computation returns 1.
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,22 +39,33 @@ struct SweepOptions {
   bool overlay_shape_functions = false;  ///< also sweep with the other S, overlaid
 };
 
+/// `simulate --from`: where the time integration starts.
+enum class InitialState { equilibrium, undeformed };
+/// `simulate --model`: full (nonlinear) or modal (linear, reduced: modal_model.h).
+enum class SimulationModel { full, modal };
+
 /// `simulate` options (docs/cli.md, "simulate").
 struct SimulateOptions {
   double t_end = 1.0;          ///< [s]
   double dt = 1e-3;            ///< output interval [s]
-  std::string from = "equilibrium";  ///< equilibrium | undeformed
+  InitialState from = InitialState::equilibrium;  ///< at the initial speed
   double rho_inf = 0.9;        ///< generalized-alpha spectral radius
   int substeps = 1;            ///< integration steps per output interval
-  std::string model = "full";  ///< full (nonlinear) | modal (reduced, modal_model.h)
+  SimulationModel model = SimulationModel::full;
   int modal_modes = 10;        ///< modes per blade of the modal model
 };
 
 /// Reads a case and applies the command-line overrides.
 Case LoadCase(const std::string& path, const AnalysisOptions& opt);
 
-/// Prints the numerical health warnings of the model (analysis/numerical_health.h) on stderr.
-void WarnIfUnhealthy(const Case& c, const Model& m);
+/// Prints the warnings of the model (analysis/numerical_health.h) on stderr and returns them,
+/// for the JSON result's `warnings`.
+std::vector<std::string> WarnIfUnhealthy(const Case& c, const Model& m);
+
+/// `result` as a --json file holds it: with "warnings" (every command's, [] when there are
+/// none) and "provenance".
+nlohmann::json JsonResult(nlohmann::json result, const Case& c,
+                          const std::vector<std::string>& warnings);
 
 int RunCheck(const std::string& path);
 int RunEquilibrium(const std::string& path, const AnalysisOptions& opt);

@@ -12,9 +12,9 @@
 namespace rotorbeam {
 namespace {
 
-constexpr std::array<std::string_view, 13> kScalars = {
-    "s", "I00", "I10", "I01", "I20", "I02", "I11", "EA", "EI_flap", "EI_lag", "EI_cross", "GJ",
-    "EA_polar"};
+constexpr std::array<std::string_view, 15> kScalars = {
+    "s", "r", "r_R", "I00", "I10", "I01", "I20", "I02",
+    "I11", "EA", "EI_flap", "EI_lag", "EI_cross", "GJ", "EA_polar"};
 // Two-component section keys, a column per component: KEY_xi, KEY_eta.
 constexpr std::array<std::string_view, 3> kVectors = {"tension_center", "shear_center", "GA"};
 
