@@ -364,4 +364,15 @@ void ElasticForceAndTangent(const BeamElement& el, const Vector16d& q, bool geom
     *K += grad(kLocal + g) * (el.slope_rows[g].transpose() * el.slope_rows[g]);
 }
 
+ElementStrainState StrainState(const BeamElement& el, const Vector16d& q) {
+  const Kinematics k = EvaluateKinematics(el, q, false);
+  ElementStrainState st;
+  for (int g = 0; g < Gauss4::kPoints; ++g) {
+    const double eps = el.strain_map[g].row(0).dot(k.s);
+    if (std::abs(eps) > std::abs(st.axial_strain)) st.axial_strain = eps;
+  }
+  st.chord_along_axis = el.E.col(0).dot(k.p) / el.L;
+  return st;
+}
+
 }  // namespace rotorbeam

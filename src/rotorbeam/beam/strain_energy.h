@@ -35,4 +35,15 @@ Vector16d ElasticForce(const BeamElement& el, const Vector16d& q, bool geometric
 void ElasticForceAndTangent(const BeamElement& el, const Vector16d& q, bool geometric,
                             Vector16d* f, Matrix16d* K);
 
+/// The measures of the element's validity at DOFs q: the axial strain eps_t of the energy
+/// above that is largest in magnitude over the quadrature points, and the deformed chord
+/// X_B - X_A + t_B - t_A along the undeformed axis over the length L (1 undeformed, <= 0 an
+/// element turned over: a rigid half turn has no corotational strain, but the inertia terms'
+/// shape functions, eq. (2), take the nodal rotations as small in the floating frame).
+struct ElementStrainState {
+  double axial_strain = 0;  ///< the largest |eps_t| [-], signed
+  double chord_along_axis = 1;
+};
+ElementStrainState StrainState(const BeamElement& el, const Vector16d& q);
+
 }  // namespace rotorbeam
