@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <fmt/format.h>
 
 #include "rotorbeam/analysis/blade_system.h"
 #include "rotorbeam/analysis/bordered_band_lu.h"
+#include "rotorbeam/beam/strain_energy.h"
 
 namespace rotorbeam {
 namespace {
@@ -25,6 +27,30 @@ RoundOff RoundOffFloors(const Model& model) {
   const double eps = std::numeric_limits<double>::epsilon();
   return {10 * eps * EA * std::sqrt(static_cast<double>(model.free_dofs())),
           1e3 * eps * std::max(model.axis_length, 1.0)};
+}
+
+// The round-off of the residual's elastic part at a state with the tangent K: row i's terms
+// are of the size K_ii x_i, where x_i is what DOF i's kinematics resolve to eps: a nodal
+// translation the length of its elements (the corotated element's relative position,
+// eq. (2)'s S_tra over one element), a rotation or a differential DOF 1. Summed in squares,
+// as independent errors.
+double TangentRoundOff(const Model& model, const SparseMatrix& K) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  double sum = 0;
+  for (int i = 0; i < model.flexible_dofs(); ++i) {
+    const int full = i + kNodeDofs, k = full % 10;
+    double x = 1.0;
+    if (k < 3) {
+      const int node = full / 10;
+      double h = 0;
+      if (node > 0) h = std::max(h, model.elements[node - 1].L);
+      if (node < model.element_count()) h = std::max(h, model.elements[node].L);
+      x = h;
+    }
+    const double t = K.coeff(i, i) * x;
+    sum += t * t;
+  }
+  return eps * std::sqrt(sum);
 }
 
 struct NewtonOutcome {
@@ -84,6 +110,19 @@ NewtonOutcome Newton(const Model& model, double omega, double lambda,
     const double q_max = q->lpNorm<Eigen::Infinity>();
     if (dq.lpNorm<Eigen::Infinity>() <= 1e-10 * q_max + floor.length &&
         r <= std::max(1e-6 * scale, floor.force)) {
+      out.converged = true;
+      return out;
+    }
+    // A residual at the round-off of the tangent's own terms, eps |K_ii| x_i with x_i the
+    // length that DOF i's terms are computed from (see TangentRoundOff): it grows with the
+    // stiffness and as the elements shorten, 12 EI / L^2 per bending row, so that a fine mesh
+    // stalls there, above any fixed floor. With the correction below 1e-6 of the state,
+    // quadratic convergence leaves an error of ~1e-12 of it after it: taken, and done.
+    if (r <= TangentRoundOff(model, lin.K) &&
+        dq.lpNorm<Eigen::Infinity>() <= 1e-6 * std::max(q_max, floor.length)) {
+      *q += dq;
+      out.residual = CalcResidual(model, *q, drive).norm();
+      out.iterations = it + 1;
       out.converged = true;
       return out;
     }
@@ -150,15 +189,63 @@ NewtonOutcome SimplifiedNewton(const Model& model, double omega, const Equilibri
   return out;
 }
 
-}  // namespace
+// Where Newton starts without a given state: the blade undeformed, each hinge at the angle
+// that the load gives the rigid blade. A hinge without spring whose load moment is
+// stationary at beta = 0 has a singular tangent there: a free flap hinge at rest under
+// gravity, whose horizontal blade has the moment M_g cos(beta), dM/dbeta = 0. Newton's first
+// step (regularized, see Newton) is then unbounded and lands anywhere, e.g. on a blade folded
+// onto itself. So, hinge by hinge in chain order (the others held), the hinge row R_j of the
+// residual, the derivative dV/dbeta of the potential energy (strain, springs, gravity,
+// centrifugal: eq. (1) at rest in the rotating frame), is sampled at 5 degree steps over
+// (-180, 180]; the angle is set to the zero where R_j rises through zero (a minimum of V)
+// with the least V (trapezoidal rule), interpolated between the samples. A hinge whose row
+// stays at round-off over the turn (a lag hinge at rest under gravity along the shaft) is
+// neutral and keeps its angle. Under the continuation's load factor gravity and omega^2
+// scale together, so the rigid blade's angles are those of every load level.
+Eigen::VectorXd RigidBladeStart(const Model& model, double omega, int blade) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.free_dofs());
+  const BladeDrive drive = SteadyDrive(model, omega, 1.0, blade);
+  constexpr int kSamples = 72;
+  const double step = 2 * std::numbers::pi / kSamples;
+  for (int j = 0; j < model.hinge_count(); ++j) {
+    const int i = model.HingeIndex(j);
+    std::vector<double> beta(kSamples + 1), moment(kSamples + 1);
+    double moment_max = 0, scale = 0;
+    for (int k = 0; k <= kSamples; ++k) {
+      beta[k] = -std::numbers::pi + k * step;
+      q(i) = beta[k];
+      const Eigen::VectorXd r = CalcResidual(model, q, drive);
+      moment[k] = r(i);
+      moment_max = std::max(moment_max, std::abs(r(i)));
+      scale = std::max(scale, r.norm());
+    }
+    // A neutral hinge, or one whose moment never rises through zero, stays at 0.
+    double best = 0, V = 0, V_best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < kSamples && moment_max > 1e-9 * scale; ++k) {
+      if (moment[k] < 0 && moment[k + 1] >= 0) {
+        const double t = moment[k] / (moment[k] - moment[k + 1]);  // R linear in between
+        const double V_zero = V + 0.5 * moment[k] * t * step;
+        if (V_zero < V_best) {
+          V_best = V_zero;
+          best = beta[k] + t * step;
+        }
+      }
+      V += 0.5 * step * (moment[k] + moment[k + 1]);
+    }
+    q(i) = best;
+  }
+  return q;
+}
 
-EquilibriumResult SolveEquilibrium(const Model& model, double omega,
-                                   const EquilibriumOptions& options,
-                                   const Eigen::VectorXd* start) {
+// Newton from the start (else the rigid blade's), continuation from the rigid blade where
+// that fails.
+EquilibriumResult Solve(const Model& model, double omega, const EquilibriumOptions& options,
+                        const Eigen::VectorXd* start) {
   EquilibriumResult res;
   res.omega = omega;
   const int n = model.free_dofs();
-  Eigen::VectorXd q = start && start->size() == n ? *start : Eigen::VectorXd::Zero(n);
+  const bool started = start && start->size() == n;
+  Eigen::VectorXd q = started ? *start : RigidBladeStart(model, omega, options.blade);
   if (options.tangent && options.tangent->rows() == n) {
     const NewtonOutcome s = SimplifiedNewton(model, omega, options, &q);
     if (s.converged) {
@@ -172,8 +259,9 @@ EquilibriumResult SolveEquilibrium(const Model& model, double omega,
   NewtonOutcome o = Newton(model, omega, 1.0, options, &q);
   res.iterations = o.iterations;
   if (!o.converged) {
-    // Continuation from the unloaded state in the load factor lambda.
-    q.setZero();
+    // Continuation in the load factor lambda from the unloaded blade, its hinges where the
+    // rigid blade's are under the load (a sweep's failed start gets what a cold start would).
+    q = RigidBladeStart(model, omega, options.blade);
     double lambda = 0.0, step = 0.25;
     int steps = 0;
     Eigen::VectorXd q_ok = q;
@@ -207,6 +295,48 @@ EquilibriumResult SolveEquilibrium(const Model& model, double omega,
   res.q = q;
   res.residual = o.residual;
   res.converged = true;
+  return res;
+}
+
+}  // namespace
+
+std::string CheckBeamValidity(const Model& model, const Eigen::VectorXd& q) {
+  const Eigen::VectorXd full = ExpandToFull(model, q);
+  for (int e = 0; e < model.element_count(); ++e) {
+    const BeamElement& el = model.elements[e];
+    const ElementStrainState st =
+        StrainState(el, full.segment<kElementDofs>(Model::ElementOffset(e)));
+    const std::string where =
+        fmt::format("element {} (s = {:.4g} to {:.4g} m)", e + 1, el.s0, el.s1);
+    if (!(st.chord_along_axis > 0)) {
+      return fmt::format(
+          "{} has turned over: its deformed chord along the undeformed axis is {:.3g} of its "
+          "length (the floating frame takes the elastic rotations as small)",
+          where, st.chord_along_axis);
+    }
+    if (!(std::abs(st.axial_strain) <= kAxialStrainLimit)) {
+      return fmt::format("{} has the axial strain {:.3e}, beyond the {:g} of the beam model's "
+                         "small strains",
+                         where, st.axial_strain, kAxialStrainLimit);
+    }
+  }
+  return {};
+}
+
+EquilibriumResult SolveEquilibrium(const Model& model, double omega,
+                                   const EquilibriumOptions& options,
+                                   const Eigen::VectorXd* start) {
+  EquilibriumResult res = Solve(model, omega, options, start);
+  if (res.converged) {
+    const std::string invalid = CheckBeamValidity(model, res.q);
+    if (!invalid.empty()) {
+      res.converged = false;
+      res.message = fmt::format(
+          "equilibrium rejected: Newton converged (residual {:.3e}) to a state outside the "
+          "model's validity: {}",
+          res.residual, invalid);
+    }
+  }
   return res;
 }
 

@@ -29,10 +29,21 @@ struct EquilibriumResult {
   std::string message;   ///< why it did not converge
 };
 
+/// The largest magnitude of the axial strain eps_t that an equilibrium may have: the beam
+/// element's energy is that of small strains (linear elastic sections).
+constexpr double kAxialStrainLimit = 0.01;
+
+/// Where the state q leaves the beam model's validity, in a sentence that names the element,
+/// its span and the measure: an axial strain beyond kAxialStrainLimit, or an element turned
+/// over (its deformed chord against its undeformed axis); empty where it does not.
+std::string CheckBeamValidity(const Model& model, const Eigen::VectorXd& q);
+
 /// Newton's method on R(q) = 0 with the exact tangent and a backtracking line search; where
 /// the full load does not converge, continuation in the load factor lambda (omega^2, gravity
-/// and external loads scaled by lambda) from the unloaded state. `start` (optional) is the
-/// initial guess (e.g. the equilibrium at a neighbouring speed).
+/// and external loads scaled by lambda) from the unloaded blade. `start` (optional) is the
+/// initial guess (e.g. the equilibrium at a neighbouring speed); without it, the undeformed
+/// blade with each hinge at the rigid blade's stable angle under the load. A converged state
+/// that CheckBeamValidity rejects is not converged (`message` says why).
 EquilibriumResult SolveEquilibrium(const Model& model, double omega,
                                    const EquilibriumOptions& options = {},
                                    const Eigen::VectorXd* start = nullptr);

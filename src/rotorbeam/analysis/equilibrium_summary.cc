@@ -1,8 +1,15 @@
 #include "rotorbeam/analysis/equilibrium_summary.h"
 
+#include <cmath>
 #include <numbers>
 
 namespace rotorbeam {
+
+double WrapAngleDeg(double angle_rad) {
+  // std::remainder gives [-pi, pi]; the one angle of two names is reported as +180.
+  const double a = std::remainder(angle_rad, 2 * std::numbers::pi);
+  return (a == -std::numbers::pi ? std::numbers::pi : a) * 180.0 / std::numbers::pi;
+}
 
 EquilibriumSummary Summarize(const Model& model, const EquilibriumResult& eq) {
   EquilibriumSummary s;
@@ -14,8 +21,7 @@ EquilibriumSummary Summarize(const Model& model, const EquilibriumResult& eq) {
   s.tip_elastic_twist_deg = TipElasticTwist(model, eq.q) * 180.0 / std::numbers::pi;
   s.root_loads = CalcRootLoads(model, eq.q, SteadyDrive(model, eq.omega));
   for (int j = 0; j < model.hinge_count(); ++j) {
-    s.hinges_deg[model.chain.hinges[j].name + "_deg"] =
-        eq.q(model.HingeIndex(j)) * 180.0 / std::numbers::pi;
+    s.hinges_deg[model.chain.hinges[j].name + "_deg"] = WrapAngleDeg(eq.q(model.HingeIndex(j)));
   }
   return s;
 }

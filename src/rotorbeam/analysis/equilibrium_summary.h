@@ -18,8 +18,12 @@ struct EquilibriumSummary {
   Eigen::Vector3d tip_displacement = Eigen::Vector3d::Zero();  ///< [m], FFR
   double tip_elastic_twist_deg = 0;                            ///< theta_flex [deg]
   RootLoads root_loads;
-  std::map<std::string, double> hinges_deg;  ///< e.g. "flap_deg"
+  std::map<std::string, double> hinges_deg;  ///< e.g. "flap_deg", in (-180, 180]
 };
+
+/// A hinge angle [rad] as reported [deg]: in (-180, 180]. The state keeps its own value (a
+/// hinge may turn through a full turn in a simulation); the same angle is reported once.
+double WrapAngleDeg(double angle_rad);
 
 EquilibriumSummary Summarize(const Model& model, const EquilibriumResult& eq);
 
