@@ -56,6 +56,13 @@ EquilibriumOptions NewtonOptions(const AnalysisOptions& opt) {
 
 }  // namespace
 
+void WarnIfUnstable(double omega, const std::string& instability) {
+  if (instability.empty()) return;
+  std::cerr << fmt::format("rotorbeam: warning: the equilibrium at omega = {:g} rad/s is "
+                           "unstable: {}\n",
+                           omega, instability);
+}
+
 void WarnIfUnhealthy(const Case& c, const Model& m) {
   for (const std::string& w : CheckNumericalHealth(c, m)) {
     std::cerr << "rotorbeam: warning: " << c.source << ": " << w << "\n";
@@ -120,6 +127,7 @@ int RunModes(const std::string& path, const AnalysisOptions& opt) {
     std::cerr << "rotorbeam: " << modes.message << "\n";
     return 1;
   }
+  WarnIfUnstable(c.rotor.omega, modes.instability);
   const EquilibriumSummary s = Summarize(m, eq);
   Say(opt, FormatEquilibrium(s) + FormatModes(modes, c.rotor.omega, c.rotor.blades));
   WriteJson(opt, WithProvenance(ToJson(s, modes), c.inputs));
@@ -195,6 +203,8 @@ int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt)
   std::signal(SIGINT, previous);
   if (runs.front().second.interrupted) runs.resize(1);
   const CampbellResult& main = runs.front().second;
+  for (size_t k = 0; k < main.instability.size(); ++k)
+    WarnIfUnstable(main.omega[k], main.instability[k]);
   if (!opt.quiet) Say(opt, CampbellTable(main));
   if (!opt.json.empty()) WriteCampbellFile(opt.json, main, c);
   if (!opt.out.empty()) {

@@ -52,6 +52,10 @@ struct SimulateOptions {
 /// Reads a case and applies the command-line overrides.
 Case LoadCase(const std::string& path, const AnalysisOptions& opt);
 
+/// Prints `rotorbeam: warning: ...` on stderr where the equilibrium at omega is unstable
+/// (`instability` from ModesResult; empty: nothing).
+void WarnIfUnstable(double omega, const std::string& instability);
+
 /// Prints the numerical health warnings of the model (analysis/numerical_health.h) on stderr.
 void WarnIfUnhealthy(const Case& c, const Model& m);
 

@@ -99,6 +99,7 @@ struct SweepPoint {
   EquilibriumResult eq;
   std::optional<EquilibriumSummary> summary;  // converged points only
   std::optional<nlohmann::json> modes;        // with --modes, converged points only
+  std::optional<bool> stable;                 // with the modes: ModesResult::stable
   std::string failure;                        // why the point failed ("" = it did not)
 };
 
@@ -153,6 +154,8 @@ SweepRun RunOne(Case c, const AnalysisOptions& opt, const SweepOptions& sopt, bo
         const ModesResult modes = SolveModes(m, pt.eq.q, omega, sopt.mode_count);
         if (modes.ok) {
           pt.modes = ToJson(*pt.summary, modes)["modes"];
+          pt.stable = modes.stable;
+          WarnIfUnstable(omega, modes.instability);
         } else {
           pt.failure = "modes: " + modes.message;
         }
@@ -189,6 +192,7 @@ nlohmann::json SweepJson(const SweepRun& run, const std::string& parameter,
            {"root_loads", nullptr}};
     }
     if (!p.failure.empty()) j["message"] = p.failure;
+    if (p.stable) j["stable"] = *p.stable;
     if (p.modes) j["modes"] = *p.modes;
     points.push_back(std::move(j));
   }

@@ -95,14 +95,45 @@ CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omeg
     const Eigen::VectorXd start = PredictEquilibrium(omega, k, q_past);
     EquilibriumOptions eo = equilibrium;
     eo.tangent = k ? &K_last : nullptr;
-    const EquilibriumResult eq = SolveEquilibrium(model, omega[k], eo, k ? &start : nullptr);
+    EquilibriumResult eq = SolveEquilibrium(model, omega[k], eo, k ? &start : nullptr);
+    // The extrapolation is a guess, good where the branch is smooth in omega^2; where it is
+    // not (an articulated blade under gravity at low speed: the flap angle goes as
+    // 1 / omega^2, and the parabola overshoots by 90 degrees), Newton from it may converge to
+    // another branch. A correction of more than half the predicted change says so: then the
+    // speed is solved from the last equilibrium, whose first Newton step is the tangent
+    // predictor of the branch.
+    if (k && eq.converged && q_past.size() > 1) {
+      const double predicted = (start - q_past.back()).lpNorm<Eigen::Infinity>();
+      if ((eq.q - start).lpNorm<Eigen::Infinity>() > 0.5 * predicted) {
+        const EquilibriumResult again = SolveEquilibrium(model, omega[k], eo, &q_past.back());
+        if (again.converged) eq = again;
+      }
+    }
     if (!eq.converged) {
       res.message = fmt::format("at omega = {:g} rad/s: {}", omega[k], eq.message);
       return res;
     }
     if (q_past.size() == 3) q_past.erase(q_past.begin());
     q_past.push_back(eq.q);
-    const ModesResult modes = SolveModes(model, eq.q, omega[k], window);
+    ModesResult modes = SolveModes(model, eq.q, omega[k], window);
+    // An unstable equilibrium after a stable one is most often another branch that Newton
+    // fell onto (the stable branch is what a single speed's solve finds, from the rigid
+    // blade's stable hinge angles): the speed is solved again from the last equilibrium,
+    // then from the rigid blade, and the first stable one is taken. Where none is, the
+    // branch itself has lost its stability, which the sweep reports.
+    if (k && modes.ok && !modes.stable && res.instability.back().empty()) {
+      const Eigen::VectorXd* last = &q_past[q_past.size() - 2];
+      for (const Eigen::VectorXd* from : {last, static_cast<const Eigen::VectorXd*>(nullptr)}) {
+        const EquilibriumResult other = SolveEquilibrium(model, omega[k], eo, from);
+        if (!other.converged) continue;
+        ModesResult other_modes = SolveModes(model, other.q, omega[k], window);
+        if (other_modes.ok && other_modes.stable) {
+          q_past.back() = other.q;
+          modes = std::move(other_modes);
+          break;
+        }
+      }
+    }
     if (!modes.ok || static_cast<int>(modes.modes.size()) < count) {
       res.message = fmt::format("at omega = {:g} rad/s: {}", omega[k],
                                 modes.ok ? "too few modes" : modes.message);
@@ -129,6 +160,7 @@ CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omeg
           pick[b] = static_cast<int>(j);
       }
     }
+    res.instability.push_back(modes.instability);
     K_last = modes.K;
     last_pick = pick;
     shapes.resize(count);

@@ -25,6 +25,9 @@ struct CampbellResult {
   bool interrupted = false;  ///< stopped by the caller: ok, with the speeds completed till then
   std::string message;
   std::vector<double> omega;  ///< [rad/s]
+  /// Per speed: why its equilibrium is unstable (ModesResult::instability), empty where it
+  /// is stable.
+  std::vector<std::string> instability;
   std::vector<CampbellBranch> branches;
 };
 

@@ -296,6 +296,22 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
   // A free hinge's motion (|lambda| at round-off beside the other modes') has neither strain
   // nor potential energy, both at round-off: rigid, at lambda = 0.
   const double lambda_free = 1e-6 * lambda_max;
+  // Stability: Re lambda > 0 beyond round-off. The eigenvalues of undamped (gyroscopic)
+  // modes are imaginary to the solver's accuracy, 1e-9 relative; 1e-6 |lambda| (a damping
+  // ratio of -1e-6) is far above that and far below any instability that matters.
+  for (Eigen::Index i = 0; i < lambda.size() && res.stable; ++i) {
+    const std::complex<double> l = lambda(i);
+    if (std::abs(l) <= lambda_free || l.real() <= 1e-6 * std::abs(l)) continue;
+    res.stable = false;
+    res.instability =
+        std::abs(l.imag()) <= 1e-9 * std::abs(l)
+            ? fmt::format("a real positive eigenvalue {:.4g} 1/s: the equilibrium is not a "
+                          "minimum of the potential energy, a static divergence",
+                          l.real())
+            : fmt::format("the eigenvalue {:.4g} {:+.4g}i 1/s ({:.4g} Hz) grows: flutter",
+                          l.real(), std::abs(l.imag()),
+                          std::abs(l.imag()) / (2 * std::numbers::pi));
+  }
   const auto add = [&](std::complex<double> l, Eigen::VectorXcd r) {
     Mode m;
     const bool free_motion = std::abs(l) <= lambda_free;
@@ -358,6 +374,11 @@ ModesResult SolveRotorModes(const Model& model, const std::vector<Eigen::VectorX
     }
     for (Mode& m : one.modes) all.modes.push_back(std::move(m));
     if (b == 0) all.M = std::move(one.M);
+    if (all.stable && !one.stable) {
+      all.stable = false;
+      all.instability =
+          one.instability + (q.size() > 1 ? " (blade " + std::to_string(b + 1) + ")" : "");
+    }
   }
   std::stable_sort(all.modes.begin(), all.modes.end(),
                    [](const Mode& a, const Mode& b) { return a.frequency_hz < b.frequency_hz; });

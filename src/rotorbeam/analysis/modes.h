@@ -33,6 +33,10 @@ struct ModesResult {
   std::vector<Mode> modes;  ///< sorted by frequency
   Eigen::SparseMatrix<double> M;  ///< the mass matrix of the linearization (for MAC)
   Eigen::SparseMatrix<double> K;  ///< its tangent stiffness (a sweep's next Newton start)
+  /// No eigenvalue found (all that the eigen-solver computed, not only the modes kept) has
+  /// a positive real part beyond round-off: see SolveModes.
+  bool stable = true;
+  std::string instability;  ///< the eigenvalue that makes it unstable, said; empty if stable
 };
 
 /// Frequencies [Hz] of the modes of one type, lowest first.
@@ -46,7 +50,10 @@ struct SpanBasis {
 SpanBasis SpanBasisAt(const Model& model, int element);
 
 /// The `count` lowest modes of blade `blade` about its equilibrium q at rotor speed omega
-/// [rad/s].
+/// [rad/s], and whether that equilibrium is stable: a real positive eigenvalue (a mode of
+/// zero frequency that grows: the blade diverges from a static state that is a maximum of
+/// its potential, e.g. an inverted hinge) or a complex one with a positive real part
+/// (flutter) makes it unstable.
 ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omega, int count,
                        int blade = 0);
 

@@ -44,7 +44,8 @@ nlohmann::json ToJson(const EquilibriumSummary& eq, const ModesResult& modes) {
          {"blade", m.blade + 1},
          {"energy_fractions", Fractions(m.energy)}});
   }
-  return {{"omega", eq.omega}, {"equilibrium", ToJson(eq)}, {"modes", list}};
+  return {{"omega", eq.omega}, {"equilibrium", ToJson(eq)}, {"stable", modes.stable},
+          {"modes", list}};
 }
 
 namespace {
@@ -66,12 +67,20 @@ nlohmann::json BranchJson(const CampbellResult& c, const CampbellBranch& b) {
           {"energy_fractions", fractions}};
 }
 
+// Per speed: whether its equilibrium is stable.
+nlohmann::json Stable(const CampbellResult& c) {
+  nlohmann::json stable = nlohmann::json::array();
+  for (const std::string& why : c.instability) stable.push_back(why.empty());
+  return stable;
+}
+
 }  // namespace
 
 nlohmann::json ToJson(const CampbellResult& c) {
   nlohmann::json branches = nlohmann::json::array();
   for (const CampbellBranch& b : c.branches) branches.push_back(BranchJson(c, b));
   return {{"omega", c.omega},
+          {"stable", Stable(c)},
           {"modes", branches},
           {"completed", !c.interrupted},
           {"interrupted", c.interrupted}};
@@ -79,7 +88,8 @@ nlohmann::json ToJson(const CampbellResult& c) {
 
 void WriteCampbellJson(const CampbellResult& c, const std::vector<CaseInput>& inputs,
                        std::ostream& out) {
-  out << "{\n \"omega\": " << nlohmann::json(c.omega).dump() << ",\n \"modes\": [";
+  out << "{\n \"omega\": " << nlohmann::json(c.omega).dump()
+      << ",\n \"stable\": " << Stable(c).dump() << ",\n \"modes\": [";
   for (size_t i = 0; i < c.branches.size(); ++i) {
     out << (i ? ",\n  " : "\n  ") << BranchJson(c, c.branches[i]).dump();
   }

@@ -13,10 +13,12 @@ namespace rotorbeam {
 
 nlohmann::json ToJson(const EquilibriumSummary& s);
 
-/// `modes`: {"omega", "equilibrium", "modes": [...]}; per rev uses omega (0 at rest: null).
+/// `modes`: {"omega", "equilibrium", "stable", "modes": [...]}; per rev uses omega (0 at
+/// rest: null); "stable": ModesResult::stable.
 nlohmann::json ToJson(const EquilibriumSummary& eq, const ModesResult& modes);
 
-/// `campbell`: {"omega": [..], "modes": [{"label", "type", "frequency_hz", "damping_ratio",
+/// `campbell`: {"omega": [..], "stable": [..] (per speed), "modes": [{"label", "type",
+/// "frequency_hz", "damping_ratio",
 /// "frequency_per_rev", "energy_fractions"}, ...], "completed", "interrupted"} (a sweep stopped
 /// by Ctrl-C: the speeds completed, "completed": false).
 nlohmann::json ToJson(const CampbellResult& c);
