@@ -75,6 +75,50 @@ if expect_exit 0 "campbell --max-iterations 40" "$exe" campbell "$src/cases/twis
   cmp -s "$work/cb40.json" "$work/cb.json" || fail "campbell --max-iterations 40 (the default) changed the result"
 fi
 
+# An articulated blade at rest under gravity hangs from its free flap hinge (the angle
+# reported in (-180, 180]); its modes and a Campbell sweep say the equilibrium is stable. A
+# state beyond the beam's small strains is a failed computation: exit 1, the element named.
+cat >"$work/hanging.yaml" <<'EOF_CASE'
+name: hanging-blade
+rotor: { omega: 0.0, blades: 1, gravity: [0, 0, -9.81] }
+root:
+  - offset: [0.3, 0, 0]
+  - hinge: flap
+    stiffness: 0
+blade:
+  axis:
+    - { x: 0.0, y: 0.0, z: 0.0, twist_deg: 0.0 }
+    - { x: 5.0, y: 0.0, z: 0.0, twist_deg: 0.0 }
+  sections:
+    - { s: 0.0, I00: 10.0, I20: 0.25, I02: 0.01, EA: 4.0e8, EI_flap: 2.0e5, EI_lag: 4.0e6, GJ: 1.5e5 }
+    - { s: 5.0, I00: 10.0, I20: 0.25, I02: 0.01, EA: 4.0e8, EI_flap: 2.0e5, EI_lag: 4.0e6, GJ: 1.5e5 }
+  mesh: { elements: 20 }
+EOF_CASE
+if expect_exit 0 "equilibrium of a hanging blade" "$exe" equilibrium "$work/hanging.yaml" \
+    --json "$work/hang.json" --quiet; then
+  python3 -c "import json,sys; f=json.load(open(sys.argv[1]))['hinges']['flap_deg']; assert abs(f + 90) < 1e-6, f" \
+      "$work/hang.json" || fail "hanging blade: flap angle not -90 deg"
+fi
+if expect_exit 0 "modes of a hanging blade" "$exe" modes "$work/hanging.yaml" --modes 3 \
+    --json "$work/hang_modes.json" --quiet; then
+  python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['stable'] is True" \
+      "$work/hang_modes.json" || fail "hanging blade: modes JSON lacks \"stable\": true"
+  grep -q "warning" "$work/err" && fail "hanging blade: a warning for a stable equilibrium"
+fi
+if expect_exit 0 "campbell of a hanging blade" "$exe" campbell "$work/hanging.yaml" \
+    --omega-range 2:20:10 --modes 3 --json "$work/hang_cb.json" --quiet; then
+  python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['stable'] == [True] * 10" \
+      "$work/hang_cb.json" || fail "hanging blade: campbell JSON \"stable\" is not ten times true"
+fi
+sed -e 's/EA: 4.0e8/EA: 1.5e7/g' -e 's/omega: 0.0/omega: 60.0/' "$work/hanging.yaml" >"$work/soft.yaml"
+rm -f "$work/soft.json"
+if expect_exit 1 "equilibrium beyond small strains" "$exe" equilibrium "$work/soft.yaml" \
+    --json "$work/soft.json"; then
+  grep -q "element 1 (s = 0 to 0.25 m) has the axial strain" "$work/err" ||
+    fail "strain beyond the model: message lacks the element or the strain: $(cat "$work/err")"
+  [ -e "$work/soft.json" ] && fail "strain beyond the model: wrote a result"
+fi
+
 # 4. Results: the SPEC.md keys, complete JSON.
 if expect_exit 0 "modes --json" "$exe" modes "$src/cases/propeller_moment.yaml" --json "$work/m.json" --quiet; then
   python3 - "$work/m.json" <<'PY' || fail "modes JSON keys"
