@@ -57,6 +57,13 @@ EquilibriumOptions NewtonOptions(const AnalysisOptions& opt) {
 
 }  // namespace
 
+void WarnIfUnstable(double omega, const std::string& instability) {
+  if (instability.empty()) return;
+  std::cerr << fmt::format("rotorbeam: warning: the equilibrium at omega = {:g} rad/s is "
+                           "unstable: {}\n",
+                           omega, instability);
+}
+
 std::vector<std::string> WarnIfUnhealthy(const Case& c, const Model& m) {
   const std::vector<std::string> warnings = CheckNumericalHealth(c, m);
   for (const std::string& w : warnings) {
@@ -141,6 +148,7 @@ int RunModes(const std::string& path, const AnalysisOptions& opt) {
     std::cerr << "rotorbeam: " << modes.message << "\n";
     return 1;
   }
+  WarnIfUnstable(c.rotor.omega, modes.instability);
   const EquilibriumSummary s = Summarize(m, eq);
   Say(opt, FormatEquilibrium(s) + FormatModes(modes, c.rotor.omega, c.rotor.blades));
   WriteJson(opt, JsonResult(ToJson(s, modes), c, warnings));
@@ -217,6 +225,8 @@ int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt)
   std::signal(SIGINT, previous);
   if (runs.front().second.interrupted) runs.resize(1);
   const CampbellResult& main = runs.front().second;
+  for (size_t k = 0; k < main.instability.size(); ++k)
+    WarnIfUnstable(main.omega[k], main.instability[k]);
   if (!opt.quiet) Say(opt, CampbellTable(main));
   if (!opt.json.empty()) WriteCampbellFile(opt.json, main, c, warnings);
   if (!opt.out.empty()) {

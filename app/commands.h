@@ -58,6 +58,10 @@ struct SimulateOptions {
 /// Reads a case and applies the command-line overrides.
 Case LoadCase(const std::string& path, const AnalysisOptions& opt);
 
+/// Prints `rotorbeam: warning: ...` on stderr where the equilibrium at omega is unstable
+/// (`instability` from ModesResult; empty: nothing).
+void WarnIfUnstable(double omega, const std::string& instability);
+
 /// Prints the warnings of the model (analysis/numerical_health.h) on stderr and returns them,
 /// for the JSON result's `warnings`.
 std::vector<std::string> WarnIfUnhealthy(const Case& c, const Model& m);
