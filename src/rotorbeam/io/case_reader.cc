@@ -50,9 +50,10 @@ constexpr std::size_t kMaxYamlNodes = 250'000;
 constexpr std::size_t kMaxNestingDepth = 32;    // a case nests 8 deep at most
 constexpr std::size_t kMaxScalarLength = 4096;  // every key and value, the name too
 constexpr std::size_t kMaxRootSteps = 1000;
-// Axis vertices and section jumps add mesh nodes: at most 2000 + 998 + 999 elements, about
-// 25 kB each.
-constexpr std::size_t kMaxAxisPoints = 1000;
+// Axis vertices and section jumps add mesh nodes: at most 2000 + 1999 + 999 elements, about
+// 25 kB each. As many axis points as mesh nodes, so that a mesh of 2000 elements can have a
+// vertex at each node (an imported blade's twist given at each of its nodes, say).
+constexpr std::size_t kMaxAxisPoints = 2001;
 constexpr std::size_t kMaxSections = 2000;
 constexpr std::size_t kMaxPointMasses = 10000;
 constexpr std::size_t kMaxLoads = 10000;
