@@ -136,6 +136,19 @@ TEST(CaseLimits, ListsAndTheMeshHaveCaps) {
   const std::string point = "{x: 0, y: 0, z: 0}";
   ExpectRefused(Blade("  axis: [" + Repeat(point, 2002, ", ") + "]\n", kSections, kMesh),
                 "blade.axis", "at most 2001 axis points, got 2002");
+  // As many as the mesh nodes, at the nodes, add no element; 999 interior ones away from a
+  // node are one too many.
+  std::string at_nodes = "  axis: [";
+  for (int i = 0; i <= 2000; ++i) {
+    at_nodes += (i ? ", {x: " : "{x: ") + std::to_string(2.0 * i / 2000) + ", y: 0, z: 0}";
+  }
+  const Case fine =
+      ReadCaseString(Blade(at_nodes + "]\n", kSections, "  mesh: {elements: 2000}\n"), "fine.yaml");
+  EXPECT_EQ(BuildModel(fine).element_count(), 2000);
+  std::string off_nodes = "  axis: [{x: 0, y: 0, z: 0}";
+  for (int i = 1; i <= 999; ++i) off_nodes += ", {x: " + std::to_string(1.0 * i / 1000) + ", y: 0, z: 0}";
+  ExpectRefused(Blade(off_nodes + ", {x: 2, y: 0, z: 0}]\n", kSections, "  mesh: {elements: 1}\n"),
+                "blade.axis[999]", "at most 998 interior axis points away from a mesh node");
   const std::string station = "{s: 0, I00: 1, EA: 1, EI_flap: 1, EI_lag: 1, GJ: 1}";
   ExpectRefused(Blade(kAxis, "  sections: [" + Repeat(station, 2001, ", ") + "]\n", kMesh),
                 "blade.sections", "at most 2000 section stations, got 2001");
@@ -170,12 +183,12 @@ TEST(CaseLimits, LargestInputsStayUnderTheMemoryBudget) {
   // 249992 nodes, all in one flow list inside another (yaml-cpp's scanner buffers it whole).
   const std::string flat = "rotor: {omega: 10.0, gravity: [[" + Repeat("0", 249'991, ",") + "]]}\n";
   EXPECT_NE(std::string(ErrorOf(flat).what()).find("rotor.gravity"), std::string::npos);
-  // The most elements: 2000, and one more at nearly each of the 1999 interior axis vertices and
+  // The most elements: 2000, and one more at nearly each of the 998 interior axis vertices and
   // 999 section jumps, crowded into a few elements so that few of them move a node instead.
   std::ostringstream axis;
   axis << std::setprecision(17) << "  axis:\n";
-  for (int i = 0; i < 2000; ++i) {
-    axis << "    - {x: " << 0.02 * i / 2000 << ", y: 0, z: " << (i % 2) * 1e-6 << "}\n";
+  for (int i = 0; i < 999; ++i) {
+    axis << "    - {x: " << 0.02 * i / 999 << ", y: 0, z: " << (i % 2) * 1e-6 << "}\n";
   }
   axis << "    - {x: 2, y: 0, z: 0}\n";
   const Case zigzag = ReadCaseString(Blade(axis.str(), kSections, kMesh), "zigzag.yaml");
@@ -190,7 +203,7 @@ TEST(CaseLimits, LargestInputsStayUnderTheMemoryBudget) {
   }
   const Case largest = ReadCaseString(
       Blade(axis.str(), sections.str(), "  mesh: {elements: 2000}\n"), "largest.yaml");
-  EXPECT_GT(BuildModel(largest).element_count(), 4900);
+  EXPECT_GT(BuildModel(largest).element_count(), 3900);
 #if ROTORBEAM_UNDER_ASAN
   GTEST_SKIP() << "peak " << PeakMegabytes() << " MB under AddressSanitizer, not checked";
 #endif

@@ -50,10 +50,11 @@ constexpr std::size_t kMaxYamlNodes = 250'000;
 constexpr std::size_t kMaxNestingDepth = 32;    // a case nests 8 deep at most
 constexpr std::size_t kMaxScalarLength = 4096;  // every key and value, the name too
 constexpr std::size_t kMaxRootSteps = 1000;
-// Axis vertices and section jumps add mesh nodes: at most 2000 + 1999 + 999 elements, about
-// 25 kB each. As many axis points as mesh nodes, so that a mesh of 2000 elements can have a
-// vertex at each node (an imported blade's twist given at each of its nodes, say).
+// Axis vertices away from a mesh node and section jumps add mesh nodes: at most 2000 + 998 +
+// 999 elements, about 25 kB each. A vertex at a node adds none, so there may be as many axis
+// points as mesh nodes (an imported blade's twist given at each of its nodes, say).
 constexpr std::size_t kMaxAxisPoints = 2001;
+constexpr std::size_t kMaxOffNodeVertices = 998;
 constexpr std::size_t kMaxSections = 2000;
 constexpr std::size_t kMaxPointMasses = 10000;
 constexpr std::size_t kMaxLoads = 10000;
@@ -842,6 +843,26 @@ RigidBodySpec Reader::ReadRigidBody(const YAML::Node& node, const std::string& p
   return body;
 }
 
+// The interior axis vertex that is the first past kMaxOffNodeVertices away from a mesh node
+// (within PlaceNodes' 1e-9 of the length, model.cc), or 0.
+int VertexPastOffNodeLimit(const BladeSpec& blade, double length) {
+  std::vector<double> nodes = blade.mesh.nodes_s;
+  if (nodes.empty()) {
+    for (int i = 0; i <= blade.mesh.elements; ++i) nodes.push_back(length * i / blade.mesh.elements);
+  }
+  const double eps = 1e-9 * length;
+  std::size_t off = 0;
+  double s = 0.0;
+  for (std::size_t i = 1; i + 1 < blade.axis.size(); ++i) {
+    s += (blade.axis[i].position - blade.axis[i - 1].position).norm();
+    const auto it = std::lower_bound(nodes.begin(), nodes.end(), s - eps);
+    if ((it == nodes.end() || *it > s + eps) && ++off > kMaxOffNodeVertices) {
+      return static_cast<int>(i);
+    }
+  }
+  return 0;
+}
+
 BladeSpec Reader::ReadBlade(const YAML::Node& node, const std::string& path) const {
   const Map m(*this, node, path, kBladeKeys,
               "a map with the keys axis, sections (or sections_file), point_masses, loads, mesh");
@@ -859,6 +880,13 @@ BladeSpec Reader::ReadBlade(const YAML::Node& node, const std::string& path) con
   }
   if (const YAML::Node* n = m.Find("loads")) blade.loads = ReadLoads(*n, m.Path("loads"), length);
   blade.mesh = ReadMesh(m.Required("mesh"), m.Path("mesh"), length);
+  const int off = VertexPastOffNodeLimit(blade, length);
+  if (off > 0) {
+    Fail(m.Required("axis")[off], Index(m.Path("axis"), off),
+         fmt::format("expected at most {} interior axis points away from a mesh node (each "
+                     "adds one), got more",
+                     kMaxOffNodeVertices));
+  }
   return blade;
 }
 
