@@ -146,7 +146,9 @@ TEST(CaseLimits, ListsAndTheMeshHaveCaps) {
       ReadCaseString(Blade(at_nodes + "]\n", kSections, "  mesh: {elements: 2000}\n"), "fine.yaml");
   EXPECT_EQ(BuildModel(fine).element_count(), 2000);
   std::string off_nodes = "  axis: [{x: 0, y: 0, z: 0}";
-  for (int i = 1; i <= 999; ++i) off_nodes += ", {x: " + std::to_string(1.0 * i / 1000) + ", y: 0, z: 0}";
+  for (int i = 1; i <= 999; ++i) {
+    off_nodes += ", {x: " + std::to_string(1.0 * i / 1000) + ", y: 0, z: 0}";
+  }
   ExpectRefused(Blade(off_nodes + ", {x: 2, y: 0, z: 0}]\n", kSections, "  mesh: {elements: 1}\n"),
                 "blade.axis[999]", "at most 998 interior axis points away from a mesh node");
   const std::string station = "{s: 0, I00: 1, EA: 1, EI_flap: 1, EI_lag: 1, GJ: 1}";

@@ -848,7 +848,9 @@ RigidBodySpec Reader::ReadRigidBody(const YAML::Node& node, const std::string& p
 int VertexPastOffNodeLimit(const BladeSpec& blade, double length) {
   std::vector<double> nodes = blade.mesh.nodes_s;
   if (nodes.empty()) {
-    for (int i = 0; i <= blade.mesh.elements; ++i) nodes.push_back(length * i / blade.mesh.elements);
+    for (int i = 0; i <= blade.mesh.elements; ++i) {
+      nodes.push_back(length * i / blade.mesh.elements);
+    }
   }
   const double eps = 1e-9 * length;
   std::size_t off = 0;
