@@ -39,7 +39,13 @@ namespace rotorbeam {
 namespace {
 
 constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;  // 16 MiB, as the case reader
-constexpr int kMaxElements = 10000;                          // as the case reader's mesh
+// nselt + 1 axis points and at least nselt elements: within the case reader's 2001 axis
+// points and 2000 elements (docs/case-file.md).
+constexpr int kMaxElements = 2000;
+// Each BModes element is split into equal rotorbeam elements, at least this many over the
+// blade (docs/bmodes.md, "Mesh"): rotorbeam's cubic Hermite elements then put the six
+// lowest modes of BModes' Test01 within 0.1% of a mesh twice as fine.
+constexpr int kMinElements = 96;
 constexpr int kMaxSections = 100000;
 constexpr double kEndTol = 1e-9;  // sec_loc / el_loc within this of 0 or 1 are taken as 0, 1
 constexpr double kInertiaTol = 1e-12;  // relative, realizability of the tip-mass inertia
@@ -655,6 +661,12 @@ std::vector<PointMass> TipPointMasses(const BModesBlade& b, double s_tip) {
   return masses;
 }
 
+// Rotorbeam elements per BModes element: kMinElements over the blade at least, equal parts.
+int ElementSplit(const BModesBlade& b) {
+  const int nselt = static_cast<int>(b.el_loc.size()) - 1;
+  return (kMinElements + nselt - 1) / nselt;
+}
+
 std::string Num(double x) { return fmt::format("{}", x == 0.0 ? 0.0 : x); }
 
 std::string Quoted(const std::string& s) {
@@ -716,11 +728,22 @@ Case MakeCaseFromBModes(const BModesBlade& b) {
   pitch.angle_deg = -b.bl_thp;
   c.root = {cone, hub, pitch};
 
-  // Axis points at the element boundaries, so that they add no mesh node; the twist is
-  // linear between them, as within a rotorbeam element.
-  for (double x : b.el_loc) {
+  // Axis points at BModes' element boundaries, which are mesh nodes, so that they add none;
+  // the twist is linear between them. Each BModes element is split into equal rotorbeam
+  // elements: BModes' nodes are kept, and the mesh is fine enough to be converged.
+  const int split = ElementSplit(b);
+  for (std::size_t i = 0; i < b.el_loc.size(); ++i) {
+    const double x = b.el_loc[i];
     c.blade.axis.push_back(
         {Eigen::Vector3d(x * L, 0, 0), -Interpolate(b.sections, x, &BModesSection::str_tw)});
+    if (i == 0) {
+      c.blade.mesh.nodes_s.push_back(0.0);
+      continue;
+    }
+    const double x0 = b.el_loc[i - 1];
+    for (int k = 1; k < split; ++k) {
+      c.blade.mesh.nodes_s.push_back((x0 + (x - x0) * k / split) * L);
+    }
     c.blade.mesh.nodes_s.push_back(x * L);
   }
 
@@ -738,23 +761,38 @@ Case MakeCaseFromBModes(const BModesBlade& b) {
     st.I20 = I[0];
     st.I02 = I[1];
     st.I11 = I[2];
-    const auto EI = Rotate(b.edge_stff_mult * sec.edge_stff, b.flp_stff_mult * sec.flp_stff,
-                           structural);
-    st.EI_lag = EI[0];
-    st.EI_flap = EI[1];
-    st.EI_cross = EI[2];
     st.GJ = b.tor_stff_mult * sec.tor_stff;
     st.EA = b.axial_stff_mult * sec.axial_stff;
     // Chordwise offsets, positive toward the trailing edge: xi = -offset along the chord.
     // BModes' beam line is the shear-center line: sc_offst only refers the tension center to
     // it, scaled by both multipliers, and the c.g. offset is applied from that line as given
     // (BModes.f90: tc_offst = tc_offst - sc_offst, tc_offst_mult*sc_offst_mult*tc_offst).
+    const double e = b.tc_offst_mult * b.sc_offst_mult * (sec.tc_offst - sec.sc_offst);
     const Eigen::Vector2d chord(std::cos(structural), std::sin(structural));
     const Eigen::Vector2d cg = -b.cg_offst_mult * sec.cg_offst * chord;
     st.I10 = st.I00 * cg(0);
     st.I01 = st.I00 * cg(1);
-    st.tension_center =
-        -b.tc_offst_mult * b.sc_offst_mult * (sec.tc_offst - sec.sc_offst) * chord;
+    st.tension_center = -e * chord;
+    // BModes' edge_stff is about the shear-center line: its stiffness matrix couples extension
+    // and the chordwise curvature by -EA e and takes edge_stff as the whole bending term
+    // (Struct.f90, ek(i,j4), ceicss), i.e. int E y^2 dA from that line. rotorbeam's EI_lag is
+    // about the tension center, so by the parallel-axis theorem it is edge_stff - EA e^2
+    // (docs/bmodes.md, "Bending stiffness"). The offset is chordwise only: flp_stff is kept.
+    const double edge_stff = b.edge_stff_mult * sec.edge_stff - st.EA * e * e;
+    if (!(edge_stff > 0)) {
+      throw InputError(
+          sec.source.file, "edge_stff",
+          fmt::format("expected more than EA e^2 = {} N m^2 (EA = axial_stff x axial_stff_mult, "
+                      "e = (tc_offst - sc_offst) x tc_offst_mult x sc_offst_mult = {} m), got "
+                      "{} N m^2 x edge_stff_mult {}: edge_stff is about the shear center, and "
+                      "edge_stff - EA e^2, about the tension center, must be positive",
+                      st.EA * e * e, e, sec.edge_stff, b.edge_stff_mult),
+          sec.source.line);
+    }
+    const auto EI = Rotate(edge_stff, b.flp_stff_mult * sec.flp_stff, structural);
+    st.EI_lag = EI[0];
+    st.EI_flap = EI[1];
+    st.EI_cross = EI[2];
     // Realizable mass moments (as the case reader demands): the c.g. offset needs
     // I00 * cg^2 <= the second moment about the reference axis.
     const double slack = 1.0 + 1e-12;
@@ -813,11 +851,13 @@ std::string WriteBModesCaseYaml(const BModesBlade& b, const Case& c) {
   y += fmt::format(
       "  sections:  # one per row of {}: s = sec_loc x {} m; I00 = mass_den x sec_mass_mult {};\n"
       "             # I20/I02 = edge_iner x lag_iner_mult {} / flp_iner x flp_iner_mult {}, and\n"
-      "             # EI_lag/EI_flap = edge_stff x {} / flp_stff x {}, turned into the section\n"
-      "             # frame (I11, EI_cross) where tw_iner or str_tw differ from the axis twist;\n"
-      "             # GJ = tor_stff x {}; EA = axial_stff x {}. The axis is BModes' beam line,\n"
-      "             # the shear-center line: I10 = I00 x (-cg_offst x {}), tension_center xi =\n"
-      "             # -(tc_offst - sc_offst) x sc_offst_mult {} x tc_offst_mult {}\n",
+      "             # EI_lag/EI_flap = edge_stff x {} - EA e^2 / flp_stff x {}, turned into the\n"
+      "             # section frame (I11, EI_cross) where tw_iner or str_tw differ from the axis\n"
+      "             # twist; GJ = tor_stff x {}; EA = axial_stff x {}. The axis is BModes' beam\n"
+      "             # line, the shear-center line: I10 = I00 x (-cg_offst x {}), tension_center\n"
+      "             # xi = -e, e = (tc_offst - sc_offst) x sc_offst_mult {} x tc_offst_mult {}\n"
+      "             # (BModes' edge_stff is about the shear center, EI_lag about the tension\n"
+      "             # center)\n",
       b.sec_props_file, Num(L), Num(b.sec_mass_mult), Num(b.lag_iner_mult), Num(b.flp_iner_mult),
       Num(b.edge_stff_mult), Num(b.flp_stff_mult), Num(b.tor_stff_mult), Num(b.axial_stff_mult),
       Num(b.cg_offst_mult), Num(b.sc_offst_mult), Num(b.tc_offst_mult));
@@ -851,8 +891,8 @@ std::string WriteBModesCaseYaml(const BModesBlade& b, const Case& c) {
   for (std::size_t i = 0; i < c.blade.mesh.nodes_s.size(); ++i) {
     y += (i ? ", " : "") + Num(c.blade.mesh.nodes_s[i]);
   }
-  y += fmt::format("]  # el_loc x {} m, nselt {} ({})\n", Num(L), b.el_loc.size() - 1,
-                   at("nselt"));
+  y += fmt::format("]  # el_loc x {} m, each of the nselt {} ({}) elements split into {}\n",
+                   Num(L), b.el_loc.size() - 1, at("nselt"), ElementSplit(b));
   y += "model:\n";
   y += "  shape_functions: complemented\n";
   y += "  geometric_stiffness: true\n";

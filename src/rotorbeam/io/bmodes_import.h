@@ -71,7 +71,8 @@ BModesBlade ReadBModesBladeString(const std::string& bmi_text, const std::string
                                   const std::string& sec_props_text);
 
 /// The equivalent rotorbeam case (docs/bmodes.md): one blade, clamped at the hub radius behind
-/// the precone and pitch, mesh nodes at el_loc, a tip mass as rigidly attached point masses.
+/// the precone and pitch, mesh nodes at el_loc and between them (each BModes element split
+/// into equal ones), a tip mass as rigidly attached point masses.
 Case MakeCaseFromBModes(const BModesBlade& blade);
 
 /// The case as YAML (docs/case-file.md), each value with a comment saying where it came from.

@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
@@ -72,15 +73,18 @@ std::vector<double> UndampedFrequencies(const Model& m, double omega) {
   return f;
 }
 
-// The case as BModes discretizes it: each element's properties constant, sampled at its
-// midpoint (BModes.f90, "interpolate for tower or blade element props").
-Case SampledAtElementMidpoints(Case c) {
+// The case as BModes discretizes it: BModes' elements (el_loc), each with its properties
+// constant, sampled at its midpoint (BModes.f90, "interpolate for tower or blade element props").
+Case SampledAtElementMidpoints(const BModesBlade& b) {
+  Case c = MakeCaseFromBModes(b);
   const SectionTable table(c.blade.sections);
-  const auto at = [&](double s) { return table.At(s); };
-  const std::vector<double>& nodes = c.blade.mesh.nodes_s;
+  const double L = b.flexible_length();
   c.blade.sections.clear();
+  c.blade.mesh.nodes_s.clear();
+  for (double x : b.el_loc) c.blade.mesh.nodes_s.push_back(x * L);
+  const std::vector<double>& nodes = c.blade.mesh.nodes_s;
   for (std::size_t e = 0; e + 1 < nodes.size(); ++e) {
-    SectionStation st = at(0.5 * (nodes[e] + nodes[e + 1]));
+    SectionStation st = table.At(0.5 * (nodes[e] + nodes[e + 1]));
     st.s = nodes[e];
     c.blade.sections.push_back(st);
     st.s = nodes[e + 1];
@@ -91,13 +95,14 @@ Case SampledAtElementMidpoints(Case c) {
 
 const std::string kTest01 = "bmodes_certtest/Test01_nonunif_blade.bmi";
 
-// Test01 with BModes' own discretization and eigenproblem isolates the mapping: what is left
-// is the element formulation (rotorbeam's exact geometric stiffness about the deflected
-// equilibrium, BModes' about the undeformed blade) and the 5 digits of the .out file. Largest
-// difference seen: 0.68% (second lag mode); tolerance 1% over the ten lowest modes.
+// Test01 with BModes' own discretization (its 12 elements, sampled at their midpoints) and
+// eigenproblem isolates the mapping: what is left is the element formulation (rotorbeam's
+// exact geometric stiffness about the deflected equilibrium, BModes' about the undeformed
+// blade) and the 5 digits of the .out file. Largest difference seen: 0.59% (mode 7); tolerance
+// 1% over the ten lowest modes.
 TEST(BModesImport, Test01MatchesBModesWithItsDiscretization) {
   const BModesBlade b = ReadBModesBlade(TestDir() + kTest01);
-  const Case c = SampledAtElementMidpoints(MakeCaseFromBModes(b));
+  const Case c = SampledAtElementMidpoints(b);
   const std::vector<double> ours = UndampedFrequencies(BuildModel(c), c.rotor.omega);
   const std::vector<double> bmodes =
       BModesFrequencies(TestDir() + "bmodes_certtest/Test01_nonunif_blade.out");
@@ -107,13 +112,21 @@ TEST(BModesImport, Test01MatchesBModesWithItsDiscretization) {
   }
 }
 
-// The case as imported (properties linear between the rows, which BModes samples once per
-// element) and rotorbeam's full eigenproblem with Coriolis terms, read back from the written
-// YAML: the massive root section (1448 kg/m, 7.7e9 N m^2 at s = 0, 180 kg/m at s = 0.7 m)
-// enters the first element linearly instead of at its midpoint, which stiffens the bending
-// modes by 1.5% (flap 1) to 5% (lag 2); torsion 1 within 0.1%. The sampled case above agrees
-// to 1%, so this is the discretization of the properties: tolerance 6% for the six lowest.
-TEST(BModesImport, Test01AsWrittenIsWithinTheSamplingDifference) {
+// BModes' six lowest frequencies [Hz] of Test01 refined to 96 elements (each of its 12 split
+// into 8 equal ones, el_loc otherwise as in the .bmi): BModes v3.00.00 (old-NWTC/BModes, commit
+// c8a0b48, the source of bmodes_certtest/), built with gfortran, which reproduces the 12-element
+// Test01_nonunif_blade.out digit for digit. BModes' eigensolver takes at most 1000 degrees of
+// freedom (eig_gb, NMAX), about 110 elements, so 96 is near its finest. From 48 to 96 elements
+// these moved by 0.04% (flap 1) to 0.4% (torsion 1): BModes samples each element at its
+// midpoint, and the massive root is resolved only slowly.
+constexpr double kBModesTest01At96[6] = {1.7793, 2.0011, 4.3337, 6.5983, 8.6571, 10.238};
+
+// The case as written (read back from the YAML), with rotorbeam's full eigenproblem, against
+// BModes refined to 96 elements. Tolerance 1%: what remains is BModes' own discretization
+// (the 0.4% its torsion mode still moved from 48 to 96 elements), its 5 printed digits, the
+// Coriolis terms it omits (0.1% on these modes) and its geometric stiffness about the
+// undeformed blade.
+TEST(BModesImport, Test01WithinOnePercentOfBModesAt96Elements) {
   const BModesBlade b = ReadBModesBlade(TestDir() + kTest01);
   const Case direct = MakeCaseFromBModes(b);
   const Case c = ReadCaseString(WriteBModesCaseYaml(b, direct), "imported.yaml");
@@ -121,17 +134,38 @@ TEST(BModesImport, Test01AsWrittenIsWithinTheSamplingDifference) {
   const EquilibriumResult eq = SolveEquilibrium(m, c.rotor.omega);
   ASSERT_TRUE(eq.converged);
   const ModesResult modes = SolveModes(m, eq.q, c.rotor.omega, 8);
-  const std::vector<double> bmodes =
-      BModesFrequencies(TestDir() + "bmodes_certtest/Test01_nonunif_blade.out");
   const char* types[] = {"flap", "lag", "flap", "lag", "flap", "torsion"};
   for (int n = 0; n < 6; ++n) {
-    EXPECT_NEAR(modes.modes[n].frequency_hz, bmodes[n], 0.06 * bmodes[n]) << "mode " << n + 1;
+    const double f = modes.modes[n].frequency_hz, ref = kBModesTest01At96[n];
+    EXPECT_NEAR(f, ref, 0.01 * ref) << "mode " << n + 1;
     EXPECT_STREQ(ToString(modes.modes[n].type), types[n]) << "mode " << n + 1;
+    std::printf("Test01 mode %d (%s): rotorbeam %.5f Hz, BModes at 96 elements %.5g Hz, %+.3f%%\n",
+                n + 1, types[n], f, ref, 100 * (f / ref - 1));
   }
   // The YAML text holds every value: it models the same blade as the case in memory.
   const std::vector<double> a = UndampedFrequencies(BuildModel(direct), direct.rotor.omega);
   const std::vector<double> r = UndampedFrequencies(m, c.rotor.omega);
   for (int n = 0; n < 10; ++n) EXPECT_NEAR(a[n], r[n], 1e-9 * a[n]) << n;
+}
+
+// The import's mesh (12 BModes elements split into 8 each) is converged: twice as fine moves
+// the six lowest modes of Test01 by 0.006% at most (seen); tolerance 0.1%, a tenth of the 1%
+// against BModes above.
+TEST(BModesImport, Test01MeshIsConverged) {
+  const BModesBlade b = ReadBModesBlade(TestDir() + kTest01);
+  const Case c = MakeCaseFromBModes(b);
+  ASSERT_EQ(c.blade.mesh.nodes_s.size(), 97u);
+  Case fine = c;
+  fine.blade.mesh.nodes_s.clear();
+  for (std::size_t i = 0; i + 1 < c.blade.mesh.nodes_s.size(); ++i) {
+    const double s0 = c.blade.mesh.nodes_s[i], s1 = c.blade.mesh.nodes_s[i + 1];
+    fine.blade.mesh.nodes_s.push_back(s0);
+    fine.blade.mesh.nodes_s.push_back(0.5 * (s0 + s1));
+  }
+  fine.blade.mesh.nodes_s.push_back(c.blade.mesh.nodes_s.back());
+  const std::vector<double> f = UndampedFrequencies(BuildModel(c), c.rotor.omega);
+  const std::vector<double> g = UndampedFrequencies(BuildModel(fine), c.rotor.omega);
+  for (int n = 0; n < 6; ++n) EXPECT_NEAR(f[n], g[n], 1e-3 * g[n]) << "mode " << n + 1;
 }
 
 // A uniform blade written in BModes' format.
@@ -272,9 +306,11 @@ TEST(BModesImport, OffsetMultipliersScaleTheOffsets) {
   u.mults[7] = 2;
   u.mults[8] = 3;
   u.mults[9] = 0.5;
+  u.axial_stff = 1e5;  // EA e^2 = 360 N m^2 with e = 0.06 m, below edge_stff 1000
   const SectionStation st = u.MakeCase().blade.sections[0];
   EXPECT_NEAR(st.I10, -u.mass_den * 2 * 0.02, 1e-15);
   EXPECT_NEAR(st.tension_center(0), -0.5 * 3 * (0.05 - 0.01), 1e-15);
+  EXPECT_NEAR(st.EI_lag, u.edge_stff - u.axial_stff * 0.06 * 0.06, 1e-9);
   EXPECT_EQ(st.I01, 0.0);
   EXPECT_EQ(st.shear_center, Eigen::Vector2d::Zero());
 }
@@ -405,6 +441,65 @@ TEST(BModesImport, ParserCopesWithUsersVariations) {
   for (std::size_t i = 0; i < a.sections.size(); ++i) {
     EXPECT_EQ(a.sections[i].flp_stff, b.sections[i].flp_stff);
     EXPECT_EQ(a.sections[i].tc_offst, b.sections[i].tc_offst);
+  }
+}
+
+// BModes' edge_stff is about the shear-center line (Struct.f90: extension and the chordwise
+// curvature coupled by -EA e, edge_stff the whole bending term), so a tension center offset
+// e = tc_offst - sc_offst softens lag bending: with the axial force zero along a cantilever
+// (free tip), EA u' = EA e kappa and the moment is (edge_stff - EA e^2) kappa. A lag tip force
+// P then deflects the tip by P L^3 / (3 (edge_stff - EA e^2)); flap is unaffected
+// (P L^3 / (3 flp_stff)). Here EA e^2 is a quarter of edge_stff. BModes itself, for this lag
+// section (mass_den 1 kg/m, L = 1 m, not rotating), gives the first lag mode 15.316 Hz:
+// 3.516/(2 pi) sqrt(750) = 15.325 Hz, where edge_stff = 1000 taken whole would give 17.70 Hz.
+TEST(BModesImport, TensionCenterOffsetSoftensLagBendingByEAe2) {
+  UniformBlade u;
+  u.flp_stff = 2e3;
+  u.edge_stff = 1e3;
+  u.axial_stff = 1e6;
+  u.sc = 0.01;
+  u.tc = u.sc - std::sqrt(250.0 / u.axial_stff);  // EA e^2 = 250 N m^2
+  const double EI_lag = u.edge_stff - 250.0;
+  const Case c0 = u.MakeCase();
+  ASSERT_NEAR(c0.blade.sections[0].EI_lag, EI_lag, 1e-9 * EI_lag);
+  EXPECT_EQ(c0.blade.sections[0].EI_flap, u.flp_stff);
+  const double P = 1e-4, L = u.radius;  // small: the linear response
+  for (int axis : {1, 2}) {
+    Case c = c0;
+    ExternalLoad load;
+    load.s = L;
+    load.force(axis) = P;
+    c.blade.loads.push_back(load);
+    const Model m = BuildModel(c);
+    const EquilibriumResult eq = SolveEquilibrium(m, 0.0);
+    ASSERT_TRUE(eq.converged);
+    const double tip = TipDisplacement(m, eq.q)(axis);
+    const double EI = axis == 1 ? EI_lag : u.flp_stff;
+    EXPECT_NEAR(tip, P * L * L * L / (3 * EI), 1e-6 * P / EI) << "axis " << axis;
+  }
+}
+
+// BModes' nodes are kept and each element split into equal ones, 96 elements at least; a
+// blade of more than 1000 BModes elements (as many axis points, one at each node) is imported
+// and read back; more than 2000, the case reader's limit, is refused naming nselt.
+TEST(BModesImport, MeshKeepsBModesNodesAndSplitsItsElements) {
+  UniformBlade u;
+  u.elements = 20;
+  const Case c = u.MakeCase();
+  ASSERT_EQ(c.blade.mesh.nodes_s.size(), 101u);  // 20 x 5
+  for (int i = 0; i <= 20; ++i) EXPECT_NEAR(c.blade.mesh.nodes_s[5 * i], i / 20.0, 1e-15);
+  u.elements = 1500;
+  const BModesBlade big = u.Read();
+  const Case written =
+      ReadCaseString(WriteBModesCaseYaml(big, MakeCaseFromBModes(big)), "big.yaml");
+  EXPECT_EQ(written.blade.axis.size(), 1501u);
+  EXPECT_EQ(BuildModel(written).element_count(), 1500);
+  u.elements = 2001;
+  try {
+    u.Read();
+    ADD_FAILURE() << "2001 elements accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nselt"), std::string::npos) << e.what();
   }
 }
 
