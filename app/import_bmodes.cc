@@ -28,9 +28,10 @@ int RunImportBModes(const std::string& bmi_path, const std::string& out_path) {
   }
   WriteFileAtomically(out, yaml);
   if (out != "-") {
-    std::cout << fmt::format("{}: wrote {} ({} sections, {} elements, {} point masses)\n",
-                             bmi_path, out, blade.sections.size(), blade.el_loc.size() - 1,
-                             imported.blade.point_masses.size());
+    std::cout << fmt::format(
+        "{}: wrote {} ({} sections, {} elements from BModes' nselt {}, {} point masses)\n",
+        bmi_path, out, blade.sections.size(), imported.blade.mesh.nodes_s.size() - 1,
+        blade.el_loc.size() - 1, imported.blade.point_masses.size());
   }
   return 0;
 }
