@@ -134,8 +134,23 @@ TEST(CaseLimits, ScalarsOfMoreThan4096CharactersAreRefused) {
 
 TEST(CaseLimits, ListsAndTheMeshHaveCaps) {
   const std::string point = "{x: 0, y: 0, z: 0}";
-  ExpectRefused(Blade("  axis: [" + Repeat(point, 1001, ", ") + "]\n", kSections, kMesh),
-                "blade.axis", "at most 1000 axis points, got 1001");
+  ExpectRefused(Blade("  axis: [" + Repeat(point, 2002, ", ") + "]\n", kSections, kMesh),
+                "blade.axis", "at most 2001 axis points, got 2002");
+  // As many as the mesh nodes, at the nodes, add no element; 999 interior ones away from a
+  // node are one too many.
+  std::string at_nodes = "  axis: [";
+  for (int i = 0; i <= 2000; ++i) {
+    at_nodes += (i ? ", {x: " : "{x: ") + std::to_string(2.0 * i / 2000) + ", y: 0, z: 0}";
+  }
+  const Case fine =
+      ReadCaseString(Blade(at_nodes + "]\n", kSections, "  mesh: {elements: 2000}\n"), "fine.yaml");
+  EXPECT_EQ(BuildModel(fine).element_count(), 2000);
+  std::string off_nodes = "  axis: [{x: 0, y: 0, z: 0}";
+  for (int i = 1; i <= 999; ++i) {
+    off_nodes += ", {x: " + std::to_string(1.0 * i / 1000) + ", y: 0, z: 0}";
+  }
+  ExpectRefused(Blade(off_nodes + ", {x: 2, y: 0, z: 0}]\n", kSections, "  mesh: {elements: 1}\n"),
+                "blade.axis[999]", "at most 998 interior axis points away from a mesh node");
   const std::string station = "{s: 0, I00: 1, EA: 1, EI_flap: 1, EI_lag: 1, GJ: 1}";
   ExpectRefused(Blade(kAxis, "  sections: [" + Repeat(station, 2001, ", ") + "]\n", kMesh),
                 "blade.sections", "at most 2000 section stations, got 2001");
