@@ -119,8 +119,6 @@ if expect_exit 1 "equilibrium beyond small strains" "$exe" equilibrium "$work/so
   [ -e "$work/soft.json" ] && fail "strain beyond the model: wrote a result"
 fi
 
-# 4. Results: the SPEC.md keys, complete JSON.
-
 # 4. Results: the keys of docs/results.md, complete JSON.
 if expect_exit 0 "modes --json" "$exe" modes "$src/cases/propeller_moment.yaml" --json "$work/m.json" --quiet; then
   python3 - "$work/m.json" <<'PY' || fail "modes JSON keys"
