@@ -85,9 +85,12 @@ TEST(ArticulatedBlade, AtRestEachFreeHingeHasOneZeroFrequencyMode) {
     ++zero;
     EXPECT_TRUE(mode.rigid);
     EXPECT_EQ(mode.damping_ratio, 0.0);
+    // The blade turned about one hinge: that hinge's angle is 1 / (R - e R) (the shape is
+    // normalized to a tip translation of 1 m), the other hinge and the (stiff, unloaded)
+    // blade's own deformation at round-off.
+    const double angle = 1 / (testing::RigidArticulated::R * (1 - testing::RigidArticulated::e));
     for (int j = 0; j < m.hinge_count(); ++j) {
-      // 1 at its hinge, the other hinge and the (stiff, unloaded) blade at round-off
-      if (std::abs(mode.shape(m.HingeIndex(j)) - 1.0) < 1e-9) hinges |= 1 << j;
+      if (std::abs(std::abs(mode.shape(m.HingeIndex(j))) - angle) < 1e-9) hinges |= 1 << j;
       else EXPECT_LT(std::abs(mode.shape(m.HingeIndex(j))), 1e-9);
     }
     EXPECT_LT(mode.shape.head(m.flexible_dofs()).cwiseAbs().maxCoeff(), 1e-9);
@@ -176,12 +179,15 @@ TEST(ArticulatedBlade, ModeShapesAreTheMotionInTheHubFrameHingesIncluded) {
     if (static_cast<int>(row[col("mode")]) == flap_mode) r.push_back(&row);
   const double sign = r.back()->at(col("u_flap")) > 0 ? 1.0 : -1.0;  // the tip's, |1|
   const int nodes = static_cast<int>(r.size());
+  // 5e-5: the CSV's 6 digits (5e-7) and the stiff blade's own small share of bending in
+  // the mode (~1e-5 of the hinge motion, measured), far below the flat line (0) or a shape
+  // normalized by the hinge angle (s instead of s / length) that the test tells apart.
   for (const std::vector<double>* row : r) {
     const double s = row->at(col("s_m"));
-    EXPECT_NEAR(row->at(col("u_flap")), sign * s / length, 1e-6) << s;
-    EXPECT_NEAR(row->at(col("rot_flap")), sign / length, 1e-6) << s;
-    EXPECT_NEAR(row->at(col("u_lag")), 0.0, 1e-6) << s;
-    EXPECT_NEAR(row->at(col("rot_lag")), 0.0, 1e-6) << s;
+    EXPECT_NEAR(row->at(col("u_flap")), sign * s / length, 5e-5) << s;
+    EXPECT_NEAR(row->at(col("rot_flap")), sign / length, 5e-5) << s;
+    EXPECT_NEAR(row->at(col("u_lag")), 0.0, 5e-5) << s;
+    EXPECT_NEAR(row->at(col("rot_lag")), 0.0, 5e-5) << s;
     EXPECT_NEAR(row->at(col("generalized_mass")), testing::RigidArticulated::mass * length / 3,
                 2e-4 * testing::RigidArticulated::mass * length / 3);
   }

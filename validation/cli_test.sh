@@ -228,12 +228,16 @@ if expect_exit 0 "modes articulated, console" "$exe" modes "$src/cases/articulat
 import json, sys
 modes = json.load(open(sys.argv[1]))["modes"]
 lines = open(sys.argv[2]).read().splitlines()
-header = next(i for i, l in enumerate(lines) if l.split()[:3] == ["#", "blade", "f"])
-rows = [l.split() for l in lines[header + 1:header + 1 + len(modes)]]
-assert [int(r[0]) for r in rows] == list(range(1, len(modes) + 1)), rows
-assert [int(r[1]) for r in rows] == [m["blade"] for m in modes], rows
-assert all(abs(float(r[2]) - m["frequency_hz"]) <= 1e-5 * max(1, m["frequency_hz"])
-           for r, m in zip(rows, modes)), rows
+header = next(i for i, l in enumerate(lines) if l.split()[:4] == ["#", "blade", "x", "f"])
+# the four identical blades' modes once each, blade 1's, with the multiplicity 4; `#` is the
+# mode's place in the JSON's list of every blade's modes
+distinct = [i for i, m in enumerate(modes) if m["blade"] == 1]
+rows = [l.split() for l in lines[header + 1:header + 1 + len(distinct)]]
+assert [int(r[0]) - 1 for r in rows] == distinct, rows
+assert all(r[1] == "1" and r[2] == "4" for r in rows), rows
+assert all(abs(float(r[3]) - modes[i]["frequency_hz"]) <= 1e-5 * max(1, modes[i]["frequency_hz"])
+           for r, i in zip(rows, distinct)), rows
+assert len(modes) == 4 * len(distinct)
 PY
 fi
 if expect_exit 0 "modes one blade, console" "$exe" modes "$src/cases/propeller_moment.yaml" --modes 2; then
@@ -375,8 +379,9 @@ cases = {
     "mach": (base, ["--omega", "70"], "an rpm entered as rad/s?"),
     "torsion": (edit(base, "I10: 0.05, I20: 0.25, I02: 0.01", "I10: 0, I20: 0, I02: 0"), [],
                 "no torsional inertia"),
-    "jump": (edit(base, "s: 5.0, I00: 10.0", "s: 5.0, I00: 2.0e4"), [],
-             "blade.sections[1].I00 = 20000 and blade.sections[0].I00 = 10 differ"),
+    "jump": (edit(base, "s: 5.0, I00: 10.0, I10: 0.05, I20: 0.25, I02: 0.01, EA: 4.0e8",
+                  "s: 5.0, I00: 10.0, I10: 0.05, I20: 0.25, I02: 0.01, EA: 1.0e12"), [],
+             "blade.sections[1].EA = 1e+12 and blade.sections[0].EA = 4e+08 differ"),
 }
 for name, (text, args, message) in cases.items():
     stderr, warnings = run(name, text, *args)

@@ -210,8 +210,11 @@ TEST(Equilibrium, NewtonConvergesOnFineMeshesOfTheBModesCertificationBlade) {
       ReadBModesBlade(Source("src/rotorbeam/io/test/bmodes_certtest/Test01_nonunif_blade.bmi")));
   for (const MeshRun& r : OverTheMesh(cert)) {
     // Newton's own path, not the stopping test: on 2000 elements the full load fails after
-    // five iterations and the continuation's three steps take five each.
-    EXPECT_LE(r.iterations, 20) << r.elements;
+    // five iterations and the continuation's steps take five to six each (22 in all with the
+    // BModes import's 96-element subdivision of this blade's sections). The bound records
+    // that count, so that a regression shows; a count independent of the mesh needs a better
+    // Newton path, not a better stopping test.
+    EXPECT_LE(r.iterations, 25) << r.elements;
     EXPECT_LT(r.residual, 0.1) << r.elements;
   }
   Case uniform = cert;

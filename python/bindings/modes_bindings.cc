@@ -60,7 +60,8 @@ void RegisterModes(py::module_& m) {
       .def_property_readonly("energy_fractions", [](const Mode& mo) { return Fractions(mo.energy); },
                              "kinetic energy split {flap, lag, torsion, axial}")
       .def_readonly("shape", &Mode::shape,
-                    "complex shape over the free DOFs z (largest nodal translation or rotation 1)")
+                    "complex shape over the free DOFs z, normalized to a largest node translation or\n"
+                    "rotation of 1 in the hub frame (node_motion, the hinges' motion included)")
       .def_property_readonly(
           "node_motion", [](const Mode& mo) { return Eigen::MatrixXcd(mo.nodes); },
           "the blade's motion along the span, hinges included: one row per node (root first,\n"

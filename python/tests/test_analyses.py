@@ -204,7 +204,8 @@ def test_no_equilibrium_raises_solver_error(propeller, cli, tmp_path):
     proc = subprocess.run([cli.binary, "equilibrium", str(PROPELLER), "--omega", "1e5",
                            "--max-iterations", "1", "--quiet"], capture_output=True, text=True)
     assert proc.returncode == 1
-    assert proc.stderr.strip() == f"rotorbeam: {info.value}"
+    # the last line (a plausibility warning for 1e5 rad/s comes before it)
+    assert proc.stderr.strip().splitlines()[-1] == f"rotorbeam: {info.value}"
     with pytest.raises(rotorbeam.SolverError):
         rotorbeam.modes(propeller, omega=1e5, max_iterations=1)
 

@@ -395,14 +395,6 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
       m.lambda = free_motion ? 0.0 : std::abs(l.imag()) <= real_root * std::abs(l) ? l.real() : l;
       m.frequency_hz = std::abs(m.lambda.imag()) / (2 * std::numbers::pi);
       m.damping_ratio = std::abs(m.lambda) > 0 ? -m.lambda.real() / std::abs(m.lambda) : 0.0;
-      // Normalize: the largest nodal translation, rotation or hinge angle real and 1 (the
-      // differential DOFs, strains and twist rates, do not count).
-      Eigen::Index k = 0;
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const bool nodal = j >= model.flexible_dofs() || (j + kNodeDofs) % 10 < kNodeDofs;
-        if (nodal && std::abs(r(j)) > std::abs(r(k))) k = j;
-      }
-      if (std::abs(r(k)) > 0) r /= r(k);
       m.rigid = free_motion;
       m.shape = std::move(r);
       m.blade = blade;
@@ -437,18 +429,30 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
     res.modes.resize(keep);
     break;
   }
-  // Energies and types of the modes kept: rigid where the strain energy is below 1% of the
-  // potential energy.
+  // Normalize by the nodes' motion in the hub frame, the hinges' included: its largest
+  // translation or rotation real and 1 (so that a rigid hinge mode is normalized at the tip,
+  // not by its hinge angle). Then the energies and types of the modes kept: rigid where the
+  // strain energy is below 1% of the potential energy.
+  const EnergySplit split(model, q);
   Eigen::MatrixXcd shapes(n, static_cast<Eigen::Index>(res.modes.size()));
-  for (size_t i = 0; i < res.modes.size(); ++i) shapes.col(i) = res.modes[i].shape;
+  for (size_t i = 0; i < res.modes.size(); ++i) {
+    Mode& m = res.modes[i];
+    m.nodes = split.NodeMotions(m.shape);
+    Eigen::Index row = 0, col = 0;
+    m.nodes.cwiseAbs().maxCoeff(&row, &col);
+    const std::complex<double> largest = m.nodes(row, col);
+    if (std::abs(largest) > 0) {
+      m.shape /= largest;
+      m.nodes /= largest;
+    }
+    shapes.col(i) = m.shape;
+  }
   const Eigen::VectorXd potential = QuadraticForms(lin.K, shapes);
   const Eigen::VectorXd strain = QuadraticForms(lin.K_elastic, shapes);
   const Eigen::VectorXd mass = QuadraticForms(lin.M, shapes);
-  const EnergySplit split(model, q);
   for (size_t i = 0; i < res.modes.size(); ++i) {
     Mode& m = res.modes[i];
     m.energy = split(m.shape);
-    m.nodes = split.NodeMotions(m.shape);
     m.generalized_mass = mass(i);
     m.type = TypeOf(m.energy);
     m.rigid = m.rigid || strain(i) < 0.01 * potential(i);

@@ -37,7 +37,9 @@ struct Mode {
   /// The blade's strain energy under 1% of the mode's potential energy: a hinge mode of a
   /// stiff blade, or a free hinge's motion at lambda = 0.
   bool rigid = false;
-  Eigen::VectorXcd shape;       ///< free DOFs; largest nodal translation or rotation = 1
+  /// Over the free DOFs, normalized so that the largest entry of `nodes` (a node's
+  /// translation [m] or rotation [rad] in the hub frame, the hinges' motion included) is 1.
+  Eigen::VectorXcd shape;
   /// The motion of each node (row i: node i, the root's 0) in the floating frame's axes at
   /// equilibrium, the hinges' rigid motion of the blade included: columns 0-2 the
   /// translation du + sum_j n_j x (x - o_j) dbeta_j [m], 3-5 the rotation

@@ -18,7 +18,7 @@ std::string CampbellCsv(const CampbellResult& c);
 /// in the rotor plane across it (lag, toward the lead) and normal to it (flap, up)
 /// (SpanBasisAt), the hinges' rigid motion included (Mode::nodes); rotations as torsion
 /// (about the axis) and the slopes of the lag and flap translations. The shape normalized to
-/// a largest nodal translation [m], rotation [rad] or hinge angle [rad] of 1, with its
+/// a largest nodal translation [m] or rotation [rad] (the hinges' motion included) of 1, with its
 /// generalized mass. Of identical blades' modes, each once, with its multiplicity.
 std::string ModeShapesCsv(const Model& model, const ModesResult& modes);
 

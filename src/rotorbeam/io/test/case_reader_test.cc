@@ -279,7 +279,7 @@ TEST(CaseReader, UnknownKeyIsAnErrorListingTheExpectedKeys) {
   const InputError e = ErrorOf(yaml);
   EXPECT_EQ(e.key_path(), "blade.sections[1].GJJ");
   EXPECT_EQ(e.line(), LineOf(yaml, "GJJ"));
-  EXPECT_NE(Message(e).find("unknown key 'GJJ' (expected one of: s, I00,"), std::string::npos);
+  EXPECT_NE(Message(e).find("unknown key 'GJJ' (expected one of: s, r, r_R, I00,"), std::string::npos);
 
   EXPECT_EQ(ErrorOf(Replace(kFullCase, "model:", "modle:")).key_path(), "modle");
   EXPECT_EQ(ErrorOf(Replace(kFullCase, "twist_deg: -8.0", "twist: -8.0")).key_path(),
