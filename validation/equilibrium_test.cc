@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fmt/format.h>
 #include <numbers>
+#include <vector>
 
 #include "rotorbeam/analysis/blade_system.h"
 #include "rotorbeam/analysis/campbell.h"
@@ -16,6 +17,7 @@
 #include "rotorbeam/analysis/modes.h"
 #include "rotorbeam/io/bmodes_import.h"
 #include "rotorbeam/io/case_reader.h"
+#include "support/sanitized.h"
 #include "support/test_cases.h"
 
 namespace rotorbeam {
@@ -188,7 +190,11 @@ struct MeshRun {
 
 std::vector<MeshRun> OverTheMesh(Case c) {
   std::vector<MeshRun> runs;
-  for (int elements : {100, 200, 500, 1000, 2000}) {
+  // Under the sanitizers (50 to 100 times the Release cost) the meshes up to 500 elements:
+  // the same assertions; the Release pass runs them all.
+  const std::vector<int> meshes = testing::kSanitized ? std::vector<int>{100, 200, 500}
+                                                      : std::vector<int>{100, 200, 500, 1000, 2000};
+  for (int elements : meshes) {
     c.blade.mesh = {.elements = elements, .nodes_s = {}};
     const Model m = BuildModel(c);
     const EquilibriumResult eq = SolveEquilibrium(m, c.rotor.omega);
