@@ -183,7 +183,7 @@ def campbell(inputs, out_stem, per_rev=False, title=None, max_rays=8, reference=
 def _label_ends(ax, end_labels):
     """Each branch's label beside its last point, moved apart vertically (at least 3% of the
     axis height between neighbours, within the axes) so that close branches' labels do not
-    overlap. Returns the labels' heights, in the order of the branches' last frequencies."""
+    overlap."""
     bottom, top = ax.get_ylim()
     left, right = ax.get_xlim()
     gap = 0.03 * (top - bottom)
@@ -196,7 +196,6 @@ def _label_ends(ax, end_labels):
     for h, (y, x, label) in zip(heights, sorted(end_labels)):
         ax.annotate(label, (x, min(y, top)), xytext=(x + 0.01 * (right - left), h),
                     textcoords="data", fontsize=8, va="center", annotation_clip=False)
-    return heights
 
 
 SWEEP_AXES = {"pitch_deg": "collective pitch [deg]", "omega_rad_s": "rotor speed Omega [rad/s]"}
