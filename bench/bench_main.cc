@@ -1,6 +1,7 @@
 // Benchmarks of the eq. (1) assembly, the static residual, the rotating equilibrium, the
-// modal analysis, a Campbell sweep and a time-integration step for the general blade case (validation/support/test_cases.h), over the
-// element count. Run single-threaded, e.g.
+// modal analysis, a Campbell sweep and a time-integration step for the general blade case
+// (validation/support/test_cases.h), clamped and (assembly, residual) on its articulated
+// root chain, over the element count. Run single-threaded, e.g.
 //   taskset -c 1 build/bench/rotorbeam_bench --benchmark_min_time=0.2
 // Results and findings: bench/RESULTS.md.
 
@@ -24,8 +25,13 @@ namespace {
 
 constexpr double kOmega = 40.0;  // [rad/s]
 
-rotorbeam::Model MakeModel(int elements) {
-  rotorbeam::Case c = rotorbeam::testing::GeneralBladeCase(kOmega);
+// The general blade clamped at the hub, or on its articulated root chain (three hinges and
+// a rigid body: the hinge rows and borders of eq. (1)).
+enum class Root { clamped, articulated };
+
+rotorbeam::Model MakeModel(int elements, Root root = Root::clamped) {
+  rotorbeam::Case c = root == Root::clamped ? rotorbeam::testing::GeneralBladeCase(kOmega)
+                                            : rotorbeam::testing::ArticulatedBladeCase(kOmega);
   c.blade.mesh.elements = elements;
   return rotorbeam::BuildModel(c);
 }
@@ -58,8 +64,8 @@ Eigen::VectorXd FullNewton(const rotorbeam::Model& model, int* iterations = null
   return q;
 }
 
-Setup MakeSetup(benchmark::State& state) {
-  Setup s{MakeModel(static_cast<int>(state.range(0))), {}};
+Setup MakeSetup(benchmark::State& state, Root root = Root::clamped) {
+  Setup s{MakeModel(static_cast<int>(state.range(0)), root), {}};
   const Eigen::VectorXd start = FullNewton(s.model);
   const rotorbeam::EquilibriumResult eq = rotorbeam::SolveEquilibrium(s.model, kOmega, {}, &start);
   if (!eq.converged) throw std::runtime_error("equilibrium did not converge: " + eq.message);
@@ -82,6 +88,27 @@ void BM_AssembleTerms(benchmark::State& state) {
   for (auto _ : state) {
     rotorbeam::Linearization lin = rotorbeam::Linearize(s.model, s.q, motion);
     benchmark::DoNotOptimize(lin);
+  }
+  SetCounters(state, s.model);
+}
+
+void BM_AssembleArticulated(benchmark::State& state) {
+  const Setup s = MakeSetup(state, Root::articulated);
+  const rotorbeam::BladeDrive motion = rotorbeam::SteadyDrive(s.model, kOmega);
+  for (auto _ : state) {
+    rotorbeam::Linearization lin = rotorbeam::Linearize(s.model, s.q, motion);
+    benchmark::DoNotOptimize(lin);
+  }
+  SetCounters(state, s.model);
+}
+
+void BM_ResidualArticulated(benchmark::State& state) {
+  const Setup s = MakeSetup(state, Root::articulated);
+  const rotorbeam::BladeDrive motion = rotorbeam::SteadyDrive(s.model, kOmega);
+  for (auto _ : state) {
+    Eigen::VectorXd r = rotorbeam::CalcResidual(s.model, s.q, motion);
+    benchmark::DoNotOptimize(r.data());
+    benchmark::ClobberMemory();
   }
   SetCounters(state, s.model);
 }
@@ -249,6 +276,14 @@ void ElementCounts(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_AssembleTerms)->Apply(ElementCounts)->Unit(benchmark::kMicrosecond)->Complexity();
+BENCHMARK(BM_AssembleArticulated)
+    ->Apply(ElementCounts)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity();
+BENCHMARK(BM_ResidualArticulated)
+    ->Apply(ElementCounts)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity();
 BENCHMARK(BM_Residual)->Apply(ElementCounts)->Unit(benchmark::kMicrosecond)->Complexity();
 // 30-75 s per solve at N >= 80: one iteration each.
 BENCHMARK(BM_Equilibrium)

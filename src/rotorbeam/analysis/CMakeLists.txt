@@ -1,8 +1,4 @@
-# The blade assembly is one translation unit per hinge count (blade_assembly.h); the longest
-# to compile are listed first (the Makefile generator compiles a target's files in this order).
-add_library(rotorbeam_analysis blade_assembly_4.cc blade_assembly_3.cc blade_assembly_2.cc
-  blade_assembly_1.cc blade_assembly_0.cc modes.cc modal_model.cc
-  blade_system.cc blade_energy.cc bordered_band_lu.cc campbell.cc equilibrium.cc
+add_library(rotorbeam_analysis blade_assembly.cc modes.cc modal_model.cc blade_system.cc blade_energy.cc bordered_band_lu.cc campbell.cc equilibrium.cc
   equilibrium_summary.cc simulation.cc mode_tracking.cc numerical_health.cc)
 target_include_directories(rotorbeam_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # LAPACK's banded LU (dgbtrf, dgbtrs) through its C interface, LAPACKE (Debian liblapacke-dev).

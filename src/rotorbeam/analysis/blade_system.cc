@@ -8,8 +8,6 @@
 
 namespace rotorbeam {
 
-using blade_assembly::AssembleFor;
-
 double BladeAzimuth(const Model& model, int blade) {
   return 2 * std::numbers::pi * blade / model.blade_count();
 }
@@ -31,14 +29,7 @@ Eigen::VectorXd ExpandToFull(const Model& model, const Eigen::VectorXd& z) {
 Linearization EvaluateBlade(const Model& model, const Eigen::VectorXd& z,
                             const Eigen::VectorXd& zd, const Eigen::VectorXd& zdd,
                             const BladeDrive& drive, Jacobians jacobians) {
-  static_assert(kMaxHinges == 4, "one instantiation per hinge count");
-  switch (model.hinge_count()) {
-    case 0: return AssembleFor<0>(model, z, zd, zdd, drive, jacobians);
-    case 1: return AssembleFor<1>(model, z, zd, zdd, drive, jacobians);
-    case 2: return AssembleFor<2>(model, z, zd, zdd, drive, jacobians);
-    case 3: return AssembleFor<3>(model, z, zd, zdd, drive, jacobians);
-    default: return AssembleFor<4>(model, z, zd, zdd, drive, jacobians);
-  }
+  return AssembleBlade(model, z, zd, zdd, drive, jacobians);
 }
 
 Linearization Linearize(const Model& model, const Eigen::VectorXd& z, const BladeDrive& drive,

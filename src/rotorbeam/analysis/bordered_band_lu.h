@@ -2,7 +2,7 @@
 // LU factorization of a blade's matrices as their structure has them: the beam's DOFs give a
 // banded block (each element couples its two nodes only), bordered by the last few rows and
 // columns of the hinge DOFs, which couple with every element:
-//   P = [A B; C E],  A banded (n - h square), E h x h, h = the border (hinges, at most 4).
+//   P = [A B; C E],  A banded (n - h square), E h x h, h = the border (the hinges).
 // A is factorized in band storage with partial pivoting (LAPACK dgbtrf), the border through
 // the Schur complement S = E - C A^-1 B (dense, h x h). A solve costs O(n (2 kl + ku)) for
 // bandwidths kl, ku, without the general sparse LU's indirection.

@@ -148,7 +148,7 @@ class EnergySplit {
     Eigen::VectorXd re = Eigen::VectorXd::Zero(model_.full_dofs()), im = re;
     re.tail(nf) = r.head(nf).real();
     im.tail(nf) = r.head(nf).imag();
-    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxHinges, 1> hre(nh), him(nh);
+    Eigen::VectorXd hre(nh), him(nh);
     for (int j = 0; j < nh; ++j) {
       hre(j) = r(model_.HingeIndex(j)).real();
       him(j) = r(model_.HingeIndex(j)).imag();
@@ -174,7 +174,7 @@ class EnergySplit {
   struct Point {
     int offset;                                  // the element's first DOF in the full vector
     Eigen::Matrix<double, 4, kElementDofs> rows;  // the four components by the element's DOFs
-    Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxHinges> hinge;  // ... by hinge angle
+    Eigen::Matrix<double, 4, Eigen::Dynamic> hinge;  // ... by hinge angle
     Eigen::Vector4d weight;  // mass (three times) and torsional inertia t^T J2 t
   };
   const Model& model_;

@@ -50,7 +50,7 @@ void CheckAngles(const Case& c, const HealthLimits& limits, std::vector<std::str
 
 // R as stations by radius mean it (radial_axis.h): the tip's distance from the hub centre.
 void CheckTipSpeed(const Case& c, const HealthLimits& limits, std::vector<std::string>* out) {
-  const double radius = std::abs(MakeRadialAxis(c.root, c.blade.axis, c.source).radius());
+  const double radius = std::abs(MakeRadialAxis(c.root, c.blade.axis).radius());
   const auto check = [&](const std::string& path, double omega) {
     const double speed = std::abs(omega) * radius;
     if (!(speed > limits.tip_speed)) return false;

@@ -1,4 +1,4 @@
-add_library(rotorbeam_ffr inertia_terms.cc load_terms.cc point_load_jacobian.cc)
+add_library(rotorbeam_ffr element_terms.cc load_terms.cc point_load_jacobian.cc)
 target_include_directories(rotorbeam_ffr PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotorbeam_ffr PUBLIC rotorbeam_beam)
 rotorbeam_warnings(rotorbeam_ffr)

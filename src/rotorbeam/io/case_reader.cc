@@ -960,7 +960,7 @@ BladeSpec Reader::ReadBlade(const YAML::Node& node, const std::string& path,
   BladeSpec blade;
   AxisStations axis;
   axis.length = ReadAxis(m.Required("axis"), m.Path("axis"), &blade.axis);
-  axis.radial = MakeRadialAxis(root, blade.axis, file_);
+  axis.radial = MakeRadialAxis(root, blade.axis);
   const double length = axis.length;
   const YAML::Node* file = m.Find("sections_file");
   if (file != nullptr && m.Find("sections") != nullptr) {

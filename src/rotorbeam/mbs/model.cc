@@ -5,7 +5,6 @@
 #include <numbers>
 
 #include "rotorbeam/math/rotation.h"
-#include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/structural_damping.h"
 #include "rotorbeam/section/section_table.h"
 
@@ -99,7 +98,7 @@ Model BuildModel(const Case& c) {
   m.name = c.name;
   m.rotor = c.rotor;
   m.options = c.model;
-  m.chain = MakeRootChain(c.root, c.source);
+  m.chain = MakeRootChain(c.root);
   const ZeroAnglePose pose = PoseAtZeroAngles(m.chain);
   m.R_HF = pose.R;
   m.p_HF = pose.p;

@@ -63,7 +63,6 @@ struct Model {
 
 /// Discretizes the case: nodes at every property jump and axis vertex (inserted, or the
 /// nearest mesh node moved there), elements with their section points and point masses.
-/// Throws InputError for what the reader cannot know (too many hinges).
 Model BuildModel(const Case& c);
 
 /// Adds a force and moment (FFR) at arc length s [m] of the blade (eq. 16).

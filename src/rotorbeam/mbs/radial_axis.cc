@@ -19,9 +19,8 @@ double RadialAxis::ArcLength(double radius) const {
   return s[k] + (radius - r[k]) / (r[k + 1] - r[k]) * (s[k + 1] - s[k]);
 }
 
-RadialAxis MakeRadialAxis(const std::vector<RootStep>& root, const std::vector<AxisPoint>& axis,
-                          const std::string& source) {
-  const ZeroAnglePose pose = PoseAtZeroAngles(MakeRootChain(root, source));
+RadialAxis MakeRadialAxis(const std::vector<RootStep>& root, const std::vector<AxisPoint>& axis) {
+  const ZeroAnglePose pose = PoseAtZeroAngles(MakeRootChain(root));
   RadialAxis out;
   double s = 0.0;
   for (std::size_t i = 0; i < axis.size(); ++i) {

@@ -5,7 +5,6 @@
 // a station given by r lands where the model puts that radius, cones and offsets included.
 
 #include <cstddef>
-#include <string>
 #include <vector>
 
 #include "rotorbeam/mbs/case.h"
@@ -29,9 +28,7 @@ struct RadialAxis {
   double ArcLength(double radius) const;
 };
 
-/// The radii of `axis` behind the chain `root` (both validated by the reader). Throws
-/// InputError (file `source`) where the chain does (too many hinges).
-RadialAxis MakeRadialAxis(const std::vector<RootStep>& root, const std::vector<AxisPoint>& axis,
-                          const std::string& source);
+/// The radii of `axis` behind the chain `root` (both validated by the reader).
+RadialAxis MakeRadialAxis(const std::vector<RootStep>& root, const std::vector<AxisPoint>& axis);
 
 }  // namespace rotorbeam

@@ -3,11 +3,10 @@
 #include <fmt/format.h>
 #include <numbers>
 
-#include "rotorbeam/mbs/input_error.h"
 
 namespace rotorbeam {
 
-RootChain MakeRootChain(const std::vector<RootStep>& root, const std::string& source) {
+RootChain MakeRootChain(const std::vector<RootStep>& root) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   RootChain chain;
   int count[3] = {0, 0, 0};
@@ -30,10 +29,6 @@ RootChain MakeRootChain(const std::vector<RootStep>& root, const std::string& so
         break;
       }
       case RootStep::Kind::hinge: {
-        if (chain.hinge_count() == kMaxHinges) {
-          throw InputError(source, path,
-                           "at most " + std::to_string(kMaxHinges) + " hinges per blade");
-        }
         // The same signs as the rigid rotations: flap tip up (-y), lag tip aft (-z), pitch
         // leading edge up (+x).
         static const char* kNames[] = {"flap", "lag", "pitch"};

@@ -48,11 +48,8 @@ struct RootChain {
   int hinge_count() const { return static_cast<int>(hinges.size()); }
 };
 
-/// The most hinges one blade's chain may have.
-constexpr int kMaxHinges = 4;
-
-/// The chain of `root` (validated by the reader); throws InputError past kMaxHinges.
-RootChain MakeRootChain(const std::vector<RootStep>& root, const std::string& source);
+/// The chain of `root` (validated by the reader).
+RootChain MakeRootChain(const std::vector<RootStep>& root);
 
 /// Kinematic state of one frame of the chain, in its own components.
 template <typename T>

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "rotorbeam/ffr/inertia_terms.h"
+#include "rotorbeam/ffr/element_terms.h"
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/model.h"
 
@@ -41,8 +41,14 @@ Eigen::SparseMatrix<double> AssembleStructuralDamping(const Model& model,
       AssembleFlexible(model, [](const BeamElement& el) { return el.K_linear; });
   if (spec.type == StructuralDampingSpec::Type::stiffness_proportional) return spec.beta * K;
 
-  const Eigen::SparseMatrix<double> M = AssembleFlexible(
-      model, [](const BeamElement& el) { return CalcMassMatrix(el, Vector16d::Zero()); });
+  // M_ff of eq. (13) in the undeformed state.
+  const Eigen::SparseMatrix<double> M = AssembleFlexible(model, [](const BeamElement& el) {
+    const Vector16d zero = Vector16d::Zero();
+    const ElementTerms t = CalcElementTerms(el, zero, zero, zero, FrameMotion{},
+                                            ShapeFunctions::complemented,
+                                            ElementDerivatives::flexible_state);
+    return Matrix16d(t.M.bottomRows<kElementDofs>());
+  });
   const int n = model.flexible_dofs();
   const int r = static_cast<int>(spec.ratios.size());
   if (r > n) {

@@ -81,22 +81,25 @@ TEST(Multibody, JacobiansMatchCentralDifferencesWithHingesAndARigidBody) {
   EXPECT_GT(M.topRightCorner(nf, 3).norm(), 0.0);
 }
 
-// The other hinge counts (each its own instantiation of the assembly, blade_assembly_<NH>.cc):
-// the articulated blade's chain cut to its flap hinge, to flap and lag, and with a second flap
-// hinge outboard of the pitch hinge; tolerances as above.
-TEST(Multibody, JacobiansMatchCentralDifferencesWithOneTwoAndFourHinges) {
+// Other hinge counts, the chain of any length: the articulated blade's chain cut to its flap
+// hinge, to flap and lag, and with one or three more hinges (flap, lag, flap) outboard of the
+// pitch hinge, each behind an offset; tolerances as above.
+TEST(Multibody, JacobiansMatchCentralDifferencesWithOneTwoFourAndSixHinges) {
   const Case full = testing::ArticulatedBladeCase();
   const auto is_hinge = [](const RootStep& r) { return r.kind == RootStep::Kind::hinge; };
-  for (int count : {1, 2, 4}) {
+  const HingeAxis outboard[] = {HingeAxis::flap, HingeAxis::lag, HingeAxis::flap};
+  for (int count : {1, 2, 4, 6}) {
     Case c = full;
     c.root.clear();
     int hinges = 0;
     for (const RootStep& r : full.root) {
       if (is_hinge(r) && ++hinges > count) continue;
       c.root.push_back(r);
-      if (count == 4 && is_hinge(r) && r.hinge == HingeAxis::pitch) {
-        c.root.push_back(testing::Offset(0.1, 0.0, 0.01));
-        c.root.push_back(testing::Hinge(HingeAxis::flap, 3.0e4, 50.0, 1.5));
+      if (is_hinge(r) && r.hinge == HingeAxis::pitch) {
+        for (int k = 0; k < count - 3; ++k) {
+          c.root.push_back(testing::Offset(0.1, 0.0, 0.01 * (k + 1)));
+          c.root.push_back(testing::Hinge(outboard[k], 3.0e4 * (k + 1), 50.0, 1.5));
+        }
       }
     }
     const MovingState s = SomeMovingState(c);

@@ -1,12 +1,14 @@
-// The FFR body terms (paper eqs. 8-15) against a direct volume integration: each section is
-// a homogeneous rectangle b x h with its centroid off the reference axis, sampled by exact
-// Gauss points, every particle moved with the complemented kinematics of eq. (2).
+// The FFR beam element's terms of eq. (1) (paper eqs. 8-15, CalcElementTerms: the kernel the
+// assembly runs) against a direct volume integration: each section is a homogeneous rectangle
+// b x h with its centroid off the reference axis, sampled by exact Gauss points, every
+// particle moved with the complemented kinematics of eq. (2); their derivatives against
+// central differences.
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 #include <vector>
 
-#include "rotorbeam/ffr/inertia_terms.h"
+#include "rotorbeam/ffr/element_terms.h"
 #include "rotorbeam/ffr/load_terms.h"
 #include "rotorbeam/math/rotation.h"
 
@@ -82,41 +84,10 @@ std::vector<Particle> Particles(const BeamElement& el, const Vector16d& q, const
   return ps;
 }
 
-TEST(InertiaShapeIntegrals, MatchDirectVolumeIntegration) {
-  const BeamElement el = TwistedElement();
-  const Vector16d q = State();
-  const ElementInertia r = CalcElementInertia(el, q);
-  double m = 0;
-  Eigen::Vector3d S_t = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
-  Eigen::Matrix<double, 3, kElementDofs> S_bar = Eigen::Matrix<double, 3, kElementDofs>::Zero();
-  Eigen::Matrix<double, 3, kElementDofs> J_tf = S_bar;
-  Matrix16d M = Matrix16d::Zero();
-  for (const Particle& p : Particles(el, q, Vector16d::Zero())) {
-    const Eigen::Matrix3d xt = Skew<double>(p.x);
-    m += p.m;
-    S_t += p.m * p.x;
-    J += p.m * xt.transpose() * xt;
-    S_bar += p.m * p.S;
-    J_tf += p.m * xt * p.S;
-    M += p.m * p.S.transpose() * p.S;
-  }
-  // Same quadrature along the axis, exact Gauss points over the section: equal to round-off.
-  const double tol = 1e-12;
-  EXPECT_NEAR(r.m_RR, m, tol * m);                                        // eq. (8)
-  EXPECT_LT((r.S_t - S_t).norm(), tol * S_t.norm());                      // eq. (9)
-  EXPECT_LT((r.J_theta_theta - J).norm(), tol * J.norm());                // eq. (10)
-  EXPECT_LT((r.S_bar - S_bar).norm(), tol * S_bar.norm());                // eq. (11)
-  EXPECT_LT((r.J_theta_f - J_tf).norm(), tol * J_tf.norm());              // eq. (12)
-  EXPECT_LT((r.M_ff - M).norm(), tol * M.norm());                         // eq. (13)
-  EXPECT_LT((CalcMassMatrix(el, q) - M).norm(), tol * M.norm());
-}
-
-TEST(InertiaShapeIntegrals, MassMatrixIsSymmetricPositiveSemidefinite) {
-  const Matrix16d M = CalcMassMatrix(TwistedElement(), State());
-  EXPECT_LT((M - M.transpose()).norm(), 1e-14 * M.norm());
-  const Eigen::SelfAdjointEigenSolver<Matrix16d> es(M);
-  EXPECT_GT(es.eigenvalues().minCoeff(), -1e-12 * M.norm());
+Vector16d Acceleration() {
+  Vector16d qdd;
+  qdd << -2.0, 1.0, 0.5, 3.0, 1.5, -4.0, 0.1, -0.2, 0.05, 2.0, -1.0, 0.7, -0.4, 1.2, 2.5, -3.0;
+  return qdd;
 }
 
 FrameMotion Motion() {
@@ -128,48 +99,117 @@ FrameMotion Motion() {
   return m;
 }
 
-// Q_v^f + Q_g^f = int rho S^T (g - a - alpha~ u - omega~ omega~ u - 2 omega~ u') dV (eqs. 14,
-// 15), with S complemented or, for Q_v^f only, S_tra.
+ElementTerms Terms(const BeamElement& el, const Vector16d& q, const Vector16d& qd,
+                   const Vector16d& qdd, const FrameMotion& m, ShapeFunctions sf) {
+  return CalcElementTerms(el, q, qd, qdd, m, sf, ElementDerivatives::state_and_frame);
+}
+
+// Eqs. (8)-(13): the mass rows M are eqs. (11)-(13); eqs. (8)-(10) are the loads' derivatives
+// by the frame's acceleration a and angular acceleration alpha.
+TEST(InertiaShapeIntegrals, MatchDirectVolumeIntegration) {
+  const BeamElement el = TwistedElement();
+  const Vector16d q = State(), zero = Vector16d::Zero();
+  const ElementTerms t = Terms(el, q, zero, zero, FrameMotion{}, ShapeFunctions::complemented);
+  double m = 0;
+  Eigen::Vector3d S_t = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+  Eigen::Matrix<double, 3, kElementDofs> S_bar = Eigen::Matrix<double, 3, kElementDofs>::Zero();
+  Eigen::Matrix<double, 3, kElementDofs> J_tf = S_bar;
+  Matrix16d M = Matrix16d::Zero();
+  for (const Particle& p : Particles(el, q, zero)) {
+    const Eigen::Matrix3d xt = Skew<double>(p.x);
+    m += p.m;
+    S_t += p.m * p.x;
+    J += p.m * xt.transpose() * xt;
+    S_bar += p.m * p.S;
+    J_tf += p.m * xt * p.S;
+    M += p.m * p.S.transpose() * p.S;
+  }
+  const Eigen::Matrix3d dR_da = t.dQ_dm.block<3, 3>(0, 0), dR_dalpha = t.dQ_dm.block<3, 3>(0, 6);
+  const Eigen::Matrix3d dT_da = t.dQ_dm.block<3, 3>(3, 0), dT_dalpha = t.dQ_dm.block<3, 3>(3, 6);
+  // Same quadrature along the axis, exact Gauss points over the section: equal to round-off.
+  const double tol = 1e-12;
+  EXPECT_LT((-dR_da - m * Eigen::Matrix3d::Identity()).norm(), tol * m);  // eq. (8)
+  EXPECT_LT((dR_dalpha - Skew<double>(S_t)).norm(), tol * S_t.norm());    // eq. (9)
+  EXPECT_LT((-dT_da - Skew<double>(S_t)).norm(), tol * S_t.norm());       // eq. (9)
+  EXPECT_LT((-dT_dalpha - J).norm(), tol * J.norm());                     // eq. (10)
+  EXPECT_LT((t.M.topRows<3>() - S_bar).norm(), tol * S_bar.norm());       // eq. (11)
+  EXPECT_LT((t.M.middleRows<3>(3) - J_tf).norm(), tol * J_tf.norm());     // eq. (12)
+  EXPECT_LT((t.M.bottomRows<kElementDofs>() - M).norm(), tol * M.norm());  // eq. (13)
+}
+
+TEST(InertiaShapeIntegrals, MassMatrixIsSymmetricPositiveSemidefinite) {
+  const Vector16d zero = Vector16d::Zero();
+  const Matrix16d M = Terms(TwistedElement(), State(), zero, zero, FrameMotion{},
+                            ShapeFunctions::complemented)
+                          .M.bottomRows<kElementDofs>();
+  EXPECT_LT((M - M.transpose()).norm(), 1e-14 * M.norm());
+  const Eigen::SelfAdjointEigenSolver<Matrix16d> es(M);
+  EXPECT_GT(es.eigenvalues().minCoeff(), -1e-12 * M.norm());
+}
+
+// Q = int rho (g - a - alpha~ u - omega~ omega~ u - 2 omega~ u' - S r_I'') dV on the rows
+// R, on theta as the moment about the FFR origin, and projected on the flexible rows with
+// S^T (eqs. 14, 15; for Q_v^f with S_tra alone in the translational choice).
 TEST(LoadTerms, BodyLoadsMatchDirectVolumeIntegration) {
   const BeamElement el = TwistedElement();
-  const Vector16d q = State(), qd = Rate();
+  const Vector16d q = State(), qd = Rate(), qdd = Acceleration();
   const FrameMotion mo = Motion();
   const Eigen::Matrix3d W = Skew<double>(mo.omega), B = Skew<double>(mo.alpha) + W * W;
   for (ShapeFunctions sf : {ShapeFunctions::complemented, ShapeFunctions::translational}) {
-    Vector16d expected = Vector16d::Zero();
+    Eigen::Matrix<double, kBodyRows, 1> expected = Eigen::Matrix<double, kBodyRows, 1>::Zero();
     for (const Particle& p : Particles(el, q, qd)) {
-      const Eigen::Vector3d acc = mo.a + B * p.x + 2 * W * p.v;
+      const Eigen::Vector3d acc = mo.a + B * p.x + 2 * W * p.v, rel = p.S * qdd;
+      const Eigen::Vector3d f = p.m * (mo.g - acc - rel);
+      expected.head<3>() += f;
+      expected.segment<3>(3) += p.x.cross(f);
       const auto& S_v = sf == ShapeFunctions::complemented ? p.S : p.S_tra;
-      expected += p.m * (p.S.transpose() * mo.g - S_v.transpose() * acc);
+      expected.tail<kElementDofs>() +=
+          p.m * (p.S.transpose() * (mo.g - rel) - S_v.transpose() * acc);
     }
-    const Vector16d Q = CalcBodyLoads(el, q, qd, mo, sf);
-    EXPECT_LT((Q - expected).norm(), 1e-11 * expected.norm());
+    const ElementTerms t = CalcElementTerms(el, q, qd, qdd, mo, sf, ElementDerivatives::none);
+    EXPECT_LT((t.Q - expected).norm(), 1e-11 * expected.norm());
+    EXPECT_LT((Terms(el, q, qd, qdd, mo, sf).Q - t.Q).norm(), 1e-14 * t.Q.norm());
   }
 }
 
+// Every derivative of Q against central differences, and M against the exact -dQ/dqdd (Q is
+// linear in qdd). dQ/dq and dQ/dqd are taken at qdd = 0, as the linearization uses them.
 TEST(LoadTerms, JacobiansMatchCentralDifferences) {
   const BeamElement el = TwistedElement();
-  const Vector16d q = State(), qd = Rate();
+  const Vector16d q = State(), qd = Rate(), zero = Vector16d::Zero();
   const FrameMotion mo = Motion();
+  using Column = Eigen::Matrix<double, kBodyRows, 1>;
   for (ShapeFunctions sf : {ShapeFunctions::complemented, ShapeFunctions::translational}) {
-    Vector16d Q;
-    Matrix16d dq, dqd;
-    CalcBodyLoadsAndJacobians(el, q, qd, mo, sf, &Q, &dq, &dqd);
-    EXPECT_LT((Q - CalcBodyLoads(el, q, qd, mo, sf)).norm(), 1e-13 * Q.norm());
+    const ElementTerms t = Terms(el, q, qd, zero, mo, sf);
+    const auto Q = [&](const Vector16d& qq, const Vector16d& vv, const Vector16d& aa,
+                       const FrameMotion& m) -> Column {
+      return CalcElementTerms(el, qq, vv, aa, m, sf, ElementDerivatives::none).Q;
+    };
     const double h = 1e-6;
-    Matrix16d fd_q, fd_qd;
+    ElementTerms::Rows fd_q, fd_qd, fd_qdd;
     for (int j = 0; j < kElementDofs; ++j) {
-      Vector16d qp = q, qm = q, vp = qd, vm = qd;
-      qp(j) += h;
-      qm(j) -= h;
-      vp(j) += h;
-      vm(j) -= h;
-      fd_q.col(j) = (CalcBodyLoads(el, qp, qd, mo, sf) - CalcBodyLoads(el, qm, qd, mo, sf)) / (2 * h);
-      fd_qd.col(j) = (CalcBodyLoads(el, q, vp, mo, sf) - CalcBodyLoads(el, q, vm, mo, sf)) / (2 * h);
+      Vector16d p = zero, m = zero;
+      p(j) = h;
+      m(j) = -h;
+      fd_q.col(j) = (Q(q + p, qd, zero, mo) - Q(q + m, qd, zero, mo)) / (2 * h);
+      fd_qd.col(j) = (Q(q, qd + p, zero, mo) - Q(q, qd + m, zero, mo)) / (2 * h);
+      fd_qdd.col(j) = (Q(q, qd, p, mo) - Q(q, qd, m, mo)) / (2 * h);
+    }
+    Eigen::Matrix<double, kBodyRows, kFrameMotionVars> fd_m;
+    for (int j = 0; j < kFrameMotionVars; ++j) {
+      FrameMotion p = mo, m = mo;
+      Eigen::Vector3d* vp[] = {&p.a, &p.omega, &p.alpha, &p.g};
+      Eigen::Vector3d* vm[] = {&m.a, &m.omega, &m.alpha, &m.g};
+      (*vp[j / 3])(j % 3) += h;
+      (*vm[j / 3])(j % 3) -= h;
+      fd_m.col(j) = (Q(q, qd, zero, p) - Q(q, qd, zero, m)) / (2 * h);
     }
     // central differences: truncation ~ h^2, round-off ~ eps |Q| / h
-    EXPECT_LT((dq - fd_q).norm(), 1e-7 * dq.norm());
-    EXPECT_LT((dqd - fd_qd).norm(), 1e-7 * dqd.norm());
+    EXPECT_LT((t.dQ_dq - fd_q).norm(), 1e-7 * t.dQ_dq.norm());
+    EXPECT_LT((t.dQ_dqd - fd_qd).norm(), 1e-7 * t.dQ_dqd.norm());
+    EXPECT_LT((t.dQ_dm - fd_m).norm(), 1e-7 * t.dQ_dm.norm());
+    EXPECT_LT((-t.M - fd_qdd).norm(), 1e-7 * t.M.norm());
   }
 }
 

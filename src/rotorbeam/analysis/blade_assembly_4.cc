@@ -1,6 +1,0 @@
-// AssembleFor<4>: the blade's equations with 4 hinges (blade_assembly.h).
-#include "rotorbeam/analysis/blade_assembly_impl.h"
-
-namespace rotorbeam::blade_assembly {
-template ROTORBEAM_BLADE_ASSEMBLY(4);
-}  // namespace rotorbeam::blade_assembly
