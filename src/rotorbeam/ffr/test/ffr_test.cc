@@ -173,8 +173,8 @@ TEST(LoadTerms, BodyLoadsMatchDirectVolumeIntegration) {
   }
 }
 
-// Every derivative of Q against central differences, and M against the exact -dQ/dqdd (Q is
-// linear in qdd). dQ/dq and dQ/dqd are taken at qdd = 0, as the linearization uses them.
+// Every derivative of Q against central differences, and M against -dQ/dqdd. dQ/dq and
+// dQ/dqd are taken at qdd = 0, as the linearization uses them.
 TEST(LoadTerms, JacobiansMatchCentralDifferences) {
   const BeamElement el = TwistedElement();
   const Vector16d q = State(), qd = Rate(), zero = Vector16d::Zero();
@@ -186,7 +186,10 @@ TEST(LoadTerms, JacobiansMatchCentralDifferences) {
                        const FrameMotion& m) -> Column {
       return CalcElementTerms(el, qq, vv, aa, m, sf, ElementDerivatives::none).Q;
     };
-    const double h = 1e-6;
+    // Q is linear in qdd: a unit step has no truncation error, and its round-off, eps |Q|,
+    // is far below M's entries (with h = 1e-6 it would be eps |Q| / h, about 1e-7 |M| here,
+    // since the centrifugal loads at 30 rad/s dwarf the mass terms).
+    const double h = 1e-6, h_qdd = 1.0;
     ElementTerms::Rows fd_q, fd_qd, fd_qdd;
     for (int j = 0; j < kElementDofs; ++j) {
       Vector16d p = zero, m = zero;
@@ -194,7 +197,9 @@ TEST(LoadTerms, JacobiansMatchCentralDifferences) {
       m(j) = -h;
       fd_q.col(j) = (Q(q + p, qd, zero, mo) - Q(q + m, qd, zero, mo)) / (2 * h);
       fd_qd.col(j) = (Q(q, qd + p, zero, mo) - Q(q, qd + m, zero, mo)) / (2 * h);
-      fd_qdd.col(j) = (Q(q, qd, p, mo) - Q(q, qd, m, mo)) / (2 * h);
+      Vector16d a = zero;
+      a(j) = h_qdd;
+      fd_qdd.col(j) = (Q(q, qd, a, mo) - Q(q, qd, -a, mo)) / (2 * h_qdd);
     }
     Eigen::Matrix<double, kBodyRows, kFrameMotionVars> fd_m;
     for (int j = 0; j < kFrameMotionVars; ++j) {
@@ -209,7 +214,7 @@ TEST(LoadTerms, JacobiansMatchCentralDifferences) {
     EXPECT_LT((t.dQ_dq - fd_q).norm(), 1e-7 * t.dQ_dq.norm());
     EXPECT_LT((t.dQ_dqd - fd_qd).norm(), 1e-7 * t.dQ_dqd.norm());
     EXPECT_LT((t.dQ_dm - fd_m).norm(), 1e-7 * t.dQ_dm.norm());
-    EXPECT_LT((-t.M - fd_qdd).norm(), 1e-7 * t.M.norm());
+    EXPECT_LT((-t.M - fd_qdd).norm(), 1e-10 * t.M.norm());
   }
 }
 
