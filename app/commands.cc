@@ -233,8 +233,7 @@ int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt)
     std::filesystem::create_directories(opt.out);
     std::vector<std::string> args = {"campbell"};
     for (size_t i = 0; i < runs.size(); ++i) {
-      const std::string name = runs[i].first == ShapeFunctions::complemented ? "complemented"
-                                                                              : "translational";
+      const std::string name = ToString(runs[i].first);
       const std::string file = opt.out + "/campbell" + (i ? "_" + name : "") + ".json";
       WriteCampbellFile(file, runs[i].second, c, warnings);
       args.insert(args.end(), {"--input", file, "--label", "S " + name});

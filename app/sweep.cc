@@ -1,9 +1,5 @@
 // `rotorbeam sweep`: the equilibrium (and optionally the lowest modes) over collective pitch
-// or rotor speed, each point started from the previous one; one result table.
-//
-// Collective pitch is the root chain's control input: the neutral angle of the first pitch
-// hinge's spring (the pitch link; the spring is its flexibility), else the angle of the first
-// `rotate: pitch`. The swept value replaces the case's value.
+// or rotor speed (analysis/sweep.h), its table, JSON, CSV and picture.
 
 #include <atomic>
 #include <chrono>
@@ -11,17 +7,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
-#include <functional>
 #include <iostream>
-#include <numbers>
-#include <optional>
 #include <unistd.h>
 
 #include "commands.h"
 #include "plotting.h"
-#include "rotorbeam/analysis/equilibrium.h"
-#include "rotorbeam/analysis/equilibrium_summary.h"
-#include "rotorbeam/analysis/modes.h"
+#include "rotorbeam/analysis/sweep.h"
 #include "rotorbeam/io/atomic_file.h"
 #include "rotorbeam/io/result_json.h"
 #include "rotorbeam/mbs/input_error.h"
@@ -31,7 +22,6 @@
 namespace rotorbeam {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr long kMaxPoints = 10000;
 
 // Ctrl-C: the current point is finished, the completed ones are kept (as simulate does).
@@ -39,166 +29,18 @@ std::atomic<bool> g_interrupted{false};
 
 extern "C" void OnSweepInterrupt(int) { g_interrupted = true; }
 
-// Where the sweep puts the pitch: root[step] is a pitch hinge (its neutral_deg) or a
-// `rotate: pitch` (its angle_deg).
-struct PitchInput {
-  size_t step = 0;
-  bool hinge = false;
-  int hinge_index = -1;  // the model's hinge j of that step
-  std::string Describe() const {
-    return fmt::format("root[{}] {}", step,
-                       hinge ? "pitch hinge neutral_deg" : "rotate: pitch angle_deg");
-  }
-};
-
-PitchInput FindPitchInput(const Case& c) {
-  std::optional<size_t> hinge, rotate;
-  for (size_t i = 0; i < c.root.size(); ++i) {
-    const RootStep& s = c.root[i];
-    if (!hinge && s.kind == RootStep::Kind::hinge && s.hinge == HingeAxis::pitch) hinge = i;
-    if (!rotate && s.kind == RootStep::Kind::rotate && s.rotate == RotateAxis::pitch) rotate = i;
-  }
-  PitchInput p;
-  if (hinge) {
-    p.step = *hinge;
-    p.hinge = true;
-    if (!(c.root[p.step].stiffness > 0)) {
-      throw InputError(c.source, fmt::format("root[{}].stiffness", p.step),
-                       "--pitch sets the pitch hinge spring's neutral_deg, which a hinge "
-                       "without a spring does not hold: give the pitch hinge a stiffness "
-                       "(the pitch link's)");
-    }
-  } else if (rotate) {
-    p.step = *rotate;
-  } else {
-    throw InputError(c.source, "root", "the case has no pitch to sweep (--pitch): its root "
-                     "chain has neither a pitch hinge with a spring (the sweep sets its "
-                     "neutral_deg) nor a `rotate: pitch` (the sweep sets its angle_deg)");
-  }
-  return p;
-}
-
-void SetPitch(Case* c, const PitchInput& p, double pitch_deg) {
-  RootStep& s = c->root[p.step];
-  (p.hinge ? s.neutral_deg : s.angle_deg) = pitch_deg;
-}
-
 // Console text goes to stdout unless the JSON does, or --quiet.
 void Say(const AnalysisOptions& opt, const std::string& text) {
   if (opt.quiet) return;
   (opt.json == "-" ? std::cerr : std::cout) << text;
 }
 
-const char* Name(ShapeFunctions sf) {
-  return sf == ShapeFunctions::complemented ? "complemented" : "translational";
-}
-
-struct SweepPoint {
-  double value = 0;  // the swept parameter
-  EquilibriumResult eq;
-  std::optional<EquilibriumSummary> summary;  // converged points only
-  std::optional<nlohmann::json> modes;        // with --modes, converged points only
-  std::optional<bool> stable;                 // with the modes: ModesResult::stable
-  std::string failure;                        // why the point failed ("" = it did not)
-};
-
-struct SweepRun {
-  ShapeFunctions shape_functions;
-  std::vector<SweepPoint> points;
-  std::vector<std::string> hinge_names;  // "<name>_deg", the model's order
-  int failed = 0;
-};
-
 double Clock() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
-SweepRun RunOne(Case c, const AnalysisOptions& opt, const SweepOptions& sopt, bool pitch,
-                const PitchInput& pin, const std::vector<double>& values,
-                const std::function<void()>& tick) {
-  SweepRun run;
-  run.shape_functions = c.model.shape_functions;
-  EquilibriumOptions eopt;
-  eopt.max_iterations = opt.max_iterations;
-  std::optional<Model> model;  // a speed sweep keeps one model; a pitch sweep rebuilds it
-  Eigen::VectorXd q_last;      // the last converged point: the next one's start
-  double value_last = 0;
-  for (double v : values) {
-    if (g_interrupted) break;
-    if (pitch) {
-      SetPitch(&c, pin, v);
-      model.reset();
-    }
-    if (!model) model.emplace(BuildModel(c));
-    const Model& m = *model;
-    if (run.hinge_names.empty()) {
-      for (int j = 0; j < m.hinge_count(); ++j)
-        run.hinge_names.push_back(m.chain.hinges[j].name + "_deg");
-    }
-    const double omega = pitch ? c.rotor.omega : v;
-    Eigen::VectorXd start = q_last;
-    // The control input turns the whole blade on the pitch link: predict the pitch hinge's
-    // angle to move with it.
-    if (q_last.size() && pitch && pin.hinge)
-      start(m.HingeIndex(pin.hinge_index)) += (v - value_last) * kDeg;
-    SweepPoint pt;
-    pt.value = v;
-    pt.eq = SolveEquilibrium(m, omega, eopt, q_last.size() ? &start : nullptr);
-    if (pt.eq.converged) {
-      q_last = pt.eq.q;
-      value_last = v;
-      pt.summary = Summarize(m, pt.eq);
-      if (sopt.mode_count > 0) {
-        const ModesResult modes = SolveModes(m, pt.eq.q, omega, sopt.mode_count);
-        if (modes.ok) {
-          pt.modes = ToJson(*pt.summary, modes)["modes"];
-          pt.stable = modes.stable;
-          WarnIfUnstable(omega, modes.instability);
-        } else {
-          pt.failure = "modes: " + modes.message;
-        }
-      }
-    } else {
-      pt.failure = pt.eq.message;
-    }
-    if (!pt.failure.empty()) ++run.failed;
-    run.points.push_back(std::move(pt));
-    tick();
-  }
-  return run;
-}
-
-nlohmann::json SweepJson(const SweepRun& run, const std::string& parameter,
-                         const std::vector<double>& values, const std::string& input) {
-  const bool completed = run.points.size() == values.size();
-  nlohmann::json sweep = {{"parameter", parameter},
-                          {"values", std::vector<double>(values.begin(),
-                                                         values.begin() + run.points.size())},
-                          {"shape_functions", Name(run.shape_functions)},
-                          {"completed", completed},
-                          {"interrupted", !completed}};
-  if (!input.empty()) sweep["input"] = input;
-  nlohmann::json points = nlohmann::json::array();
-  for (const SweepPoint& p : run.points) {
-    nlohmann::json j;
-    if (p.summary) {
-      j = ToJson(*p.summary);
-    } else {  // the same keys, the results null
-      j = {{"omega", p.eq.omega},          {"converged", false},
-           {"iterations", p.eq.iterations}, {"residual", p.eq.residual},
-           {"tip", nullptr},               {"hinges", nullptr},
-           {"root_loads", nullptr}};
-    }
-    if (!p.failure.empty()) j["message"] = p.failure;
-    if (p.stable) j["stable"] = *p.stable;
-    if (p.modes) j["modes"] = *p.modes;
-    points.push_back(std::move(j));
-  }
-  return {{"sweep", sweep}, {"points", points}};
-}
-
-std::string SweepCsv(const SweepRun& run, const std::string& parameter, int mode_count) {
+std::string SweepCsv(const SweepResult& run, const std::string& parameter, int mode_count) {
   std::string out = parameter;
   if (parameter != "omega_rad_s") out += ",omega_rad_s";
   out += ",converged,iterations,residual,tip_ux_m,tip_uy_m,tip_uz_m,tip_elastic_twist_deg";
@@ -223,15 +65,15 @@ std::string SweepCsv(const SweepRun& run, const std::string& parameter, int mode
     }
     for (int k = 0; k < mode_count; ++k) {
       out += ",";
-      if (p.modes && k < static_cast<int>(p.modes->size()))
-        out += fmt::format("{:.10g}", (*p.modes)[k]["frequency_hz"].get<double>());
+      if (p.modes && p.modes->ok && k < static_cast<int>(p.modes->modes.size()))
+        out += fmt::format("{:.10g}", p.modes->modes[k].frequency_hz);
     }
     out += "\n";
   }
   return out;
 }
 
-std::string SweepTable(const SweepRun& run, const std::string& heading, int mode_count) {
+std::string SweepTable(const SweepResult& run, const std::string& heading, int mode_count) {
   std::string out = fmt::format("{:>12} {:>5} {:>5} {:>10} {:>12} {:>13} {:>13} {:>13}", heading,
                                 "conv", "iter", "residual", "twist [deg]", "tip ux [m]",
                                 "tip uy [m]", "tip uz [m]");
@@ -252,8 +94,8 @@ std::string SweepTable(const SweepRun& run, const std::string& heading, int mode
       for (size_t i = 0; i < run.hinge_names.size(); ++i) out += fmt::format(" {:>11}", "-");
     }
     for (int k = 0; k < mode_count; ++k) {
-      if (p.modes && k < static_cast<int>(p.modes->size())) {
-        out += fmt::format(" {:10.5f}", (*p.modes)[k]["frequency_hz"].get<double>());
+      if (p.modes && p.modes->ok && k < static_cast<int>(p.modes->modes.size())) {
+        out += fmt::format(" {:10.5f}", p.modes->modes[k].frequency_hz);
       } else {
         out += fmt::format(" {:>10}", "-");
       }
@@ -278,16 +120,14 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
                                             .hi = 1e6, .max_count = kMaxPoints});
   Case c = LoadCase(path, opt);
   const std::vector<std::string> warnings = WarnIfUnhealthy(c, BuildModel(c));
-  PitchInput pin;
-  if (pitch) {
-    pin = FindPitchInput(c);
-    if (pin.hinge) {
-      int j = 0;  // the model's hinges are the chain's, in order
-      for (size_t i = 0; i < pin.step; ++i) j += c.root[i].kind == RootStep::Kind::hinge;
-      pin.hinge_index = j;
-    }
-  }
-  const std::string parameter = pitch ? "pitch_deg" : "omega_rad_s";
+  SweepRequest request;
+  request.parameter = pitch ? SweepParameter::pitch : SweepParameter::omega;
+  request.values = values;
+  request.mode_count = sopt.mode_count;
+  request.equilibrium.max_iterations = opt.max_iterations;
+  // The case's pitch input, checked before anything is computed.
+  const std::string input = pitch ? FindPitchInput(c).Describe() : "";
+  const std::string parameter = ToString(request.parameter);
 
   std::vector<ShapeFunctions> choices = {c.model.shape_functions};
   if (sopt.overlay_shape_functions) {
@@ -302,7 +142,9 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
   bool said = false;
   int done = 0;
   const int all = static_cast<int>(values.size() * choices.size());
-  const auto tick = [&] {
+  // After each point: the progress, an instability said as found, Ctrl-C.
+  const auto after_point = [&](const SweepPoint& p) {
+    if (p.modes && p.modes->ok) WarnIfUnstable(p.eq.omega, p.modes->instability);
     ++done;
     const double now = Clock();
     if (progress && now - t0 > 1.0 && (now - t_last > 0.5 || done == all)) {
@@ -310,13 +152,14 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
       said = true;
       std::cerr << fmt::format("\rsweep: {}/{} points", done, all) << std::flush;
     }
+    return !g_interrupted;
   };
-  std::vector<SweepRun> runs;
+  std::vector<SweepResult> runs;
   g_interrupted = false;
   const auto previous = std::signal(SIGINT, OnSweepInterrupt);
   for (ShapeFunctions sf : choices) {
     c.model.shape_functions = sf;
-    runs.push_back(RunOne(c, opt, sopt, pitch, pin, values, tick));
+    runs.push_back(SolveSweep(c, request, after_point));
     if (g_interrupted) break;  // an overlay sweep is not started
   }
   std::signal(SIGINT, previous);
@@ -324,28 +167,27 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
   const bool interrupted = runs.front().points.size() < values.size();
   if (interrupted || runs.back().points.size() < values.size()) runs.resize(1);
 
-  const std::string input = pitch ? pin.Describe() : "";
-  const SweepRun& main = runs.front();
+  const SweepResult& main = runs.front();
   const std::string heading = pitch ? "pitch [deg]" : "omega [rad/s]";
   std::string text = fmt::format(
       "sweep of {} over {}{}, S {}{}\n", c.name, parameter,
-      pitch ? " (" + input + ")" : "", Name(main.shape_functions),
+      pitch ? " (" + input + ")" : "", ToString(main.shape_functions),
       pitch ? fmt::format(", omega = {:g} rad/s", c.rotor.omega) : "");
   text += SweepTable(main, heading, sopt.mode_count);
   Say(opt, text);
   if (!opt.json.empty())
     WriteFileAtomically(opt.json,
-                        JsonResult(SweepJson(main, parameter, values, input), c, warnings).dump(2) +
+                        JsonResult(ToJson(main), c, warnings).dump(2) +
                             "\n");
   if (!opt.out.empty()) {
     std::filesystem::create_directories(opt.out);
     WriteFileAtomically(opt.out + "/sweep.csv", SweepCsv(main, parameter, sopt.mode_count));
     std::vector<std::string> args = {"sweep"};
     for (size_t i = 0; i < runs.size(); ++i) {
-      const std::string name = Name(runs[i].shape_functions);
+      const std::string name = ToString(runs[i].shape_functions);
       const std::string file = opt.out + "/sweep" + (i ? "_" + name : "") + ".json";
       WriteFileAtomically(
-          file, JsonResult(SweepJson(runs[i], parameter, values, input), c, warnings).dump(1) +
+          file, JsonResult(ToJson(runs[i]), c, warnings).dump(1) +
                     "\n");
       args.insert(args.end(), {"--input", file, "--label", "S " + name});
     }
@@ -360,12 +202,12 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
   }
   int failed = 0, points = 0;
   std::string first;
-  for (const SweepRun& r : runs) {
+  for (const SweepResult& r : runs) {
     failed += r.failed;
     points += static_cast<int>(r.points.size());
     for (const SweepPoint& p : r.points) {
       if (first.empty() && !p.failure.empty())
-        first = fmt::format("{} = {:g} (S {}): {}", parameter, p.value, Name(r.shape_functions),
+        first = fmt::format("{} = {:g} (S {}): {}", parameter, p.value, ToString(r.shape_functions),
                             p.failure);
     }
   }

@@ -29,16 +29,16 @@ struct EquilibriumOut {
 
 inline void CheckCount(const char* name, long value, long lo, long hi) {
   if (value < lo || value > hi) {
-    throw py::value_error(std::string(name) + ": expected an integer from " + std::to_string(lo) +
-                          " to " + std::to_string(hi) + ", got " + std::to_string(value));
+    BadArgument(name, "expected an integer from " + std::to_string(lo) + " to " +
+                          std::to_string(hi) + ", got " + std::to_string(value));
   }
 }
 
 inline void CheckNumber(const char* name, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi)) {
     std::ostringstream text;
-    text << name << ": expected a number from " << lo << " to " << hi << ", got " << value;
-    throw py::value_error(text.str());
+    text << "expected a number from " << lo << " to " << hi << ", got " << value;
+    BadArgument(name, text.str());
   }
 }
 
@@ -53,8 +53,7 @@ inline EquilibriumOptions NewtonOptions(int max_iterations) {
 // `campbell --omega-range`.
 inline std::vector<double> SpeedRange(double start, double stop, long count) {
   if (!std::isfinite(start) || !std::isfinite(stop) || start < 0 || stop < start || stop > 1e6) {
-    throw py::value_error(
-        "omega_range: expected (start, stop, count) with 0 <= start <= stop <= 1e6");
+    BadArgument("omega_range", "expected (start, stop, count) with 0 <= start <= stop <= 1e6");
   }
   CheckCount("omega_range count", count, 2, 100000);
   std::vector<double> omega(count);

@@ -27,8 +27,12 @@ struct SolverFailure {
 /// A built model shared by the results that need it (mode-shape tables, DOF maps).
 using ModelPtr = std::shared_ptr<const Model>;
 
+/// A bad argument of a binding: rotorbeam.InputError (a ValueError) with the argument's name
+/// as its key path, as the CLI's option errors name the option.
+[[noreturn]] void BadArgument(const std::string& name, const std::string& what_expected);
+
 /// The case with the command-line overrides of `--omega` and `--shape-functions` applied, as
-/// the CLI's LoadCase does (app/commands.cc). Bad values raise ValueError.
+/// the CLI's LoadCase does (app/commands.cc). Bad values raise InputError.
 Case WithOverrides(const Case& c, std::optional<double> omega,
                    const std::optional<std::string>& shape_functions);
 
@@ -43,6 +47,7 @@ void RegisterEquilibrium(py::module_& m);  // Equilibrium, Linearization, equili
 void RegisterModes(py::module_& m);        // Mode, Modes, modes()
 void RegisterCampbell(py::module_& m);     // CampbellBranch, Campbell, campbell()
 void RegisterSimulation(py::module_& m);   // Simulation, simulate()
+void RegisterSweep(py::module_& m);        // Sweep, sweep()
 
 
 }  // namespace rotorbeam::python

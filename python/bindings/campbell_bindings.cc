@@ -25,18 +25,18 @@ CampbellOut RunCampbell(const Case& in, const std::optional<std::vector<double>>
   CheckCount("count", count, 1, 200);
   const EquilibriumOptions newton = NewtonOptions(max_iterations);
   std::vector<double> w;
-  if (speeds && range) throw py::value_error("give omega_range or speeds, not both");
+  if (speeds && range) BadArgument("omega_range / speeds", "expected one of them, not both");
   if (speeds) {
     w = *speeds;
-    if (w.size() < 2) throw py::value_error("speeds: expected at least 2 rotor speeds");
+    if (w.size() < 2) BadArgument("speeds", "expected at least 2 rotor speeds");
     for (size_t i = 0; i < w.size(); ++i) {
       if (!std::isfinite(w[i]) || w[i] < 0 || (i > 0 && w[i] < w[i - 1])) {
-        throw py::value_error("speeds: expected non-negative, non-decreasing rotor speeds");
+        BadArgument("speeds", "expected non-negative, non-decreasing rotor speeds");
       }
     }
   } else if (range) {
     if (range->size() != 3 || (*range)[2] != std::floor((*range)[2])) {
-      throw py::value_error("omega_range: expected (start, stop, count), count an integer");
+      BadArgument("omega_range", "expected (start, stop, count), count an integer");
     }
     w = SpeedRange((*range)[0], (*range)[1], static_cast<long>((*range)[2]));
   } else {

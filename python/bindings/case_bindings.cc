@@ -5,16 +5,14 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "rotorbeam/io/atomic_file.h"
+#include "rotorbeam/io/bmodes_import.h"
 #include "rotorbeam/io/case_reader.h"
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/analysis/blade_system.h"
 
 namespace rotorbeam::python {
 namespace {
-
-const char* Name(ShapeFunctions sf) {
-  return sf == ShapeFunctions::complemented ? "complemented" : "translational";
-}
 
 // InputError keeps its formatted message only; for a case given as a dict the position in
 // the generated YAML text means nothing to the user, so the message is re-made without it.
@@ -168,7 +166,7 @@ py::dict ModelDict(const ModelOptions& m) {
       break;
   }
   py::dict d;
-  d["shape_functions"] = Name(m.shape_functions);
+  d["shape_functions"] = ToString(m.shape_functions);
   d["geometric_stiffness"] = m.geometric_stiffness;
   d["structural_damping"] = damping;
   return d;
@@ -193,20 +191,18 @@ Case WithOverrides(const Case& c, std::optional<double> omega,
   Case out = c;
   if (omega) {
     if (!std::isfinite(*omega) || *omega < 0 || *omega > 1e6) {
-      throw py::value_error("omega: expected a rotor speed from 0 to 1e6 rad/s, got " +
-                            std::to_string(*omega));
+      BadArgument("omega",
+                  "expected a rotor speed from 0 to 1e6 rad/s, got " + std::to_string(*omega));
     }
     out.rotor.omega = *omega;
   }
   if (shape_functions) {
-    if (*shape_functions == "complemented") {
-      out.model.shape_functions = ShapeFunctions::complemented;
-    } else if (*shape_functions == "translational") {
-      out.model.shape_functions = ShapeFunctions::translational;
-    } else {
-      throw py::value_error("shape_functions: expected 'complemented' or 'translational', got '" +
-                            *shape_functions + "'");
+    const std::optional<ShapeFunctions> sf = ParseShapeFunctions(*shape_functions);
+    if (!sf) {
+      BadArgument("shape_functions",
+                  "expected 'complemented' or 'translational', got '" + *shape_functions + "'");
     }
+    out.model.shape_functions = *sf;
   }
   return out;
 }
@@ -226,7 +222,7 @@ void RegisterCase(py::module_& m) {
           "gravity", [](const Case& c) { return Eigen::Vector3d(c.rotor.gravity); },
           "rotor.gravity [m/s^2] in the inertial frame")
       .def_property_readonly(
-          "shape_functions", [](const Case& c) { return Name(c.model.shape_functions); },
+          "shape_functions", [](const Case& c) { return ToString(c.model.shape_functions); },
           "model.shape_functions: 'complemented' or 'translational'")
       .def_property_readonly("geometric_stiffness",
                              [](const Case& c) { return c.model.geometric_stiffness; },
@@ -248,6 +244,18 @@ void RegisterCase(py::module_& m) {
                " blade(s), " + std::to_string(c.blade.sections.size()) + " sections>";
       });
 
+  m.def(
+      "import_bmodes",
+      [](const std::string& bmi_path, const std::optional<std::string>& out) {
+        const BModesImport imported = ImportBModes(bmi_path, out ? *out : bmi_path);
+        if (out) WriteFileAtomically(*out, imported.yaml);
+        return imported.c;
+      },
+      py::arg("bmi_path"), py::arg("out") = py::none(),
+      "The rotorbeam case of a BModes v3 blade file (`rotorbeam import-bmodes`,\n"
+      "docs/bmodes.md): read, converted and checked as the CLI does. With `out`, also writes\n"
+      "the case file there, each value commented with its BModes source. Raises InputError\n"
+      "(file, line, field) for what the import cannot represent.");
   m.def("load_case", &ReadCaseFile, py::arg("path"),
         "Reads and validates a case file (YAML, docs/case-file.md).\n\n"
         "Raises InputError (file, line:column, key path and what was expected) for a bad case.");
@@ -298,7 +306,11 @@ void RegisterCase(py::module_& m) {
       .def(
           "expand_to_full",
           [](const Model& mo, const Eigen::VectorXd& z) {
-            if (z.size() != mo.free_dofs()) throw py::value_error("expected a vector of free_dofs");
+            if (z.size() != mo.free_dofs()) {
+              BadArgument("z", "expected a vector of free_dofs = " +
+                                   std::to_string(mo.free_dofs()) + " values, got " +
+                                   std::to_string(z.size()));
+            }
             return ExpandToFull(mo, z);
           },
           py::arg("z"), "free DOFs z -> full blade DOF vector (root node zero)")

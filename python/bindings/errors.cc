@@ -27,6 +27,10 @@ py::object PositionOrNone(int value) {
 
 }  // namespace
 
+void BadArgument(const std::string& name, const std::string& what_expected) {
+  throw InputError("arguments", name, what_expected);
+}
+
 void RegisterErrors(py::module_& m) {
   g_input_error = NewException(
       m, "InputError", PyExc_ValueError,

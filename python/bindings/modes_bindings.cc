@@ -140,7 +140,7 @@ void RegisterModes(py::module_& m) {
       .def("frequencies_of_type",
            [](const ModesOut& o, const std::string& type) {
              const std::optional<ModeType> t = ModeTypeFromString(type);
-             if (!t) throw py::value_error("type: expected flap, lag, torsion or axial, got '" + type + "'");
+             if (!t) BadArgument("type", "expected flap, lag, torsion or axial, got '" + type + "'");
              return FrequenciesOfType(o.modes, *t);
            },
            py::arg("type"), "frequencies [Hz] of the modes of one type, lowest first")

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, m) {
   rotorbeam::python::RegisterModes(m);
   rotorbeam::python::RegisterCampbell(m);
   rotorbeam::python::RegisterSimulation(m);
+  rotorbeam::python::RegisterSweep(m);
 }

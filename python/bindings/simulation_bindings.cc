@@ -32,13 +32,13 @@ SimulationOut RunSimulate(const Case& in, double t_end, double dt, const std::st
   CheckNumber("rho_inf", rho_inf, 0.0, 1.0);
   CheckCount("substeps", substeps, 1, 100000);
   if (from != "equilibrium" && from != "undeformed") {
-    throw py::value_error("from_state: expected 'equilibrium' or 'undeformed', got '" + from + "'");
+    BadArgument("from_state", "expected 'equilibrium' or 'undeformed', got '" + from + "'");
   }
   if (model != "full" && model != "modal") {
-    throw py::value_error("model: expected 'full' or 'modal', got '" + model + "'");
+    BadArgument("model", "expected 'full' or 'modal', got '" + model + "'");
   }
   CheckCount("modal_modes", modal_modes, 1, 1000000);
-  if (t_end / dt > 1e8) throw py::value_error("t_end / dt: at most 1e8 output intervals");
+  if (t_end / dt > 1e8) BadArgument("t_end / dt", "at most 1e8 output intervals");
   SimulationOptions so;  // as app/simulate.cc fills it
   so.t_end = t_end;
   so.dt = dt;

@@ -6,6 +6,7 @@ the same case files, the same analyses and the same results as the command line.
 
 Cases
     load_case(path)             read and validate a case file (YAML)
+    import_bmodes(path, out=None)  the case of a BModes v3 blade file (writes it to out)
     case_from_dict(d)           the same from a dict of the same schema
     Case.to_dict()              the case as such a dict (edit it for parameter studies)
     build_model(case)           the discretized blade (Model: mesh, DOF map)
@@ -16,13 +17,15 @@ Analyses (each takes a Case; options as the CLI's)
     campbell(case, omega_range=(start, stop, count), ..., count=10)
     linearize(case, omega=None, ...)           M, D, K as NumPy arrays
     simulate(case, t_end, dt, from_state="equilibrium", rho_inf=0.9, substeps=1)
+    sweep(case, pitch=[...] | omega_range=(start, stop, count) | speeds=[...], modes=0)
 
 Every result has NumPy arrays (frequencies, complex mode shapes, time series) and
 ``to_dict()``, which is exactly what ``rotorbeam COMMAND --json`` writes.
 
 Errors
-    InputError (a ValueError)   bad case: str(e) is the CLI's message; e.key_path, e.file,
-                                e.line, e.column
+    InputError (a ValueError)   bad case or argument: str(e) is the CLI's message;
+                                e.key_path (an argument's name), e.file ('arguments' for an
+                                argument), e.line, e.column
     SolverError (a RuntimeError) a failed computation (no converged equilibrium, ...)
 
 Pictures: rotorbeam.plotting (campbell, modeshapes, plot_time_series; matplotlib).
@@ -52,18 +55,21 @@ try:
         Modes,
         Simulation,
         SolverError,
+        Sweep,
         build_model,
         campbell,
         equilibrium,
+        import_bmodes,
         linearize,
         load_case,
         modes,
         simulate,
+        sweep,
     )
     from . import _core
 
     for _name in ["Campbell", "CampbellBranch", "Case", "Equilibrium", "Linearization", "Mode",
-                  "Model", "Modes", "Simulation"]:
+                  "Model", "Modes", "Simulation", "Sweep"]:
         getattr(_core, _name).__module__ = __name__  # help() and repr say rotorbeam.X
 except ImportError as _error:  # the source tree without a build: plotting works alone
     _core = None
@@ -71,8 +77,9 @@ except ImportError as _error:  # the source tree without a build: plotting works
 
 __all__ = [
     "Campbell", "CampbellBranch", "Case", "Equilibrium", "InputError", "Linearization", "Mode",
-    "Model", "Modes", "Simulation", "SolverError", "build_model", "campbell", "case_from_dict",
-    "equilibrium", "linearize", "load_case", "modes", "simulate",
+    "Model", "Modes", "Simulation", "SolverError", "Sweep", "build_model", "campbell",
+    "case_from_dict", "equilibrium", "import_bmodes", "linearize", "load_case", "modes",
+    "simulate", "sweep",
 ]
 
 

@@ -1,5 +1,5 @@
 add_library(rotorbeam_analysis blade_assembly.cc modes.cc modal_model.cc blade_system.cc blade_energy.cc bordered_band_lu.cc campbell.cc equilibrium.cc
-  equilibrium_summary.cc simulation.cc mode_tracking.cc numerical_health.cc)
+  equilibrium_summary.cc simulation.cc sweep.cc mode_tracking.cc numerical_health.cc)
 target_include_directories(rotorbeam_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # LAPACK's banded LU (dgbtrf, dgbtrs) through its C interface, LAPACKE (Debian liblapacke-dev).
 # Linked by the generic name liblapack.so.3, so that the implementation is the one Debian's

@@ -33,7 +33,9 @@
 #include <string_view>
 #include <utility>
 
+#include "rotorbeam/io/case_reader.h"
 #include "rotorbeam/mbs/input_error.h"
+#include "rotorbeam/mbs/model.h"
 
 namespace rotorbeam {
 namespace {
@@ -897,6 +899,19 @@ std::string WriteBModesCaseYaml(const BModesBlade& b, const Case& c) {
   y += "  shape_functions: complemented\n";
   y += "  geometric_stiffness: true\n";
   return y;
+}
+
+BModesImport ImportBModes(const std::string& bmi_path, const std::string& case_name) {
+  BModesImport out;
+  out.blade = ReadBModesBlade(bmi_path);
+  out.yaml = WriteBModesCaseYaml(out.blade, MakeCaseFromBModes(out.blade));
+  try {
+    out.c = ReadCaseString(out.yaml, case_name);
+    BuildModel(out.c);
+  } catch (const InputError& e) {
+    throw InputError(bmi_path, "", fmt::format("the imported case is not valid: {}", e.what()));
+  }
+  return out;
 }
 
 }  // namespace rotorbeam

@@ -78,4 +78,15 @@ Case MakeCaseFromBModes(const BModesBlade& blade);
 /// The case as YAML (docs/case-file.md), each value with a comment saying where it came from.
 std::string WriteBModesCaseYaml(const BModesBlade& blade, const Case& c);
 
+/// The whole import of `rotorbeam import-bmodes` and Python's import_bmodes(): the blade, its
+/// case file's text, and that text read back (source `case_name`) by the case reader and
+/// checked by the model builder as `check` does. A failure there is a value the importer let
+/// through, thrown as InputError against the BModes file.
+struct BModesImport {
+  BModesBlade blade;
+  std::string yaml;
+  Case c;  ///< ReadCaseString(yaml, case_name)
+};
+BModesImport ImportBModes(const std::string& bmi_path, const std::string& case_name);
+
 }  // namespace rotorbeam

@@ -92,6 +92,37 @@ nlohmann::json ToJson(const CampbellResult& c) {
           {"interrupted", c.interrupted}};
 }
 
+nlohmann::json ToJson(const SweepResult& run) {
+  const bool completed = run.points.size() == run.requested;
+  std::vector<double> values;
+  for (const SweepPoint& p : run.points) values.push_back(p.value);
+  nlohmann::json sweep = {{"parameter", ToString(run.parameter)},
+                          {"values", values},
+                          {"shape_functions", ToString(run.shape_functions)},
+                          {"completed", completed},
+                          {"interrupted", !completed}};
+  if (run.pitch_input) sweep["input"] = run.pitch_input->Describe();
+  nlohmann::json points = nlohmann::json::array();
+  for (const SweepPoint& p : run.points) {
+    nlohmann::json j;
+    if (p.summary) {
+      j = ToJson(*p.summary);
+    } else {  // the same keys, the results null
+      j = {{"omega", p.eq.omega},          {"converged", false},
+           {"iterations", p.eq.iterations}, {"residual", p.eq.residual},
+           {"tip", nullptr},               {"hinges", nullptr},
+           {"root_loads", nullptr}};
+    }
+    if (!p.failure.empty()) j["message"] = p.failure;
+    if (p.modes && p.modes->ok) {
+      j["stable"] = p.modes->stable;
+      j["modes"] = ToJson(*p.summary, *p.modes)["modes"];
+    }
+    points.push_back(std::move(j));
+  }
+  return {{"sweep", sweep}, {"points", points}};
+}
+
 void WriteCampbellJson(const CampbellResult& c, const std::vector<CaseInput>& inputs,
                        const std::vector<std::string>& warnings, std::ostream& out) {
   out << "{\n \"omega\": " << nlohmann::json(c.omega).dump()

@@ -9,6 +9,7 @@
 #include "rotorbeam/analysis/campbell.h"
 #include "rotorbeam/analysis/equilibrium_summary.h"
 #include "rotorbeam/analysis/modes.h"
+#include "rotorbeam/analysis/sweep.h"
 
 namespace rotorbeam {
 
@@ -23,6 +24,11 @@ nlohmann::json ToJson(const EquilibriumSummary& eq, const ModesResult& modes);
 /// "energy_fractions"}, ...], "completed", "interrupted"} (a sweep stopped
 /// by Ctrl-C: the speeds completed, "completed": false).
 nlohmann::json ToJson(const CampbellResult& c);
+
+/// `sweep`: {"sweep": {"parameter", "values" (those computed), "shape_functions", "completed",
+/// "interrupted", "input" (a pitch sweep's)}, "points": [the equilibrium's keys (null where it
+/// failed, with "message"), and with modes "stable" and "modes"]}.
+nlohmann::json ToJson(const SweepResult& s);
 
 /// WithProvenance(ToJson(c), inputs) with "warnings" (analysis/numerical_health.h), written to
 /// `out` one branch at a time, so that the JSON of a long sweep is never held whole in memory
