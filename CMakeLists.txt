@@ -64,7 +64,7 @@ foreach(cost_test IN ITEMS
     "ModalModel.TipHistoryConvergesToTheFullSimulationAsModesGrow 22"
     "Multibody.JacobiansMatchCentralDifferencesWithHingesAndARigidBody 18"
     "Uh60a.LagDamperMovesTheLagHingeModeAsARigidBladeOnItsHinge 17"
-    "Uh60a.FanPlotAt100PercentSpeedWithinIssue5Criteria 16"
+    "Uh60a.FanPlotAt100PercentSpeedWithinTheValidationCriteria 16"
     "BladeSystem.TangentStiffnessMatchesCentralDifferencesOfTheResidual 13"
     "bmodes_cli 13")
   string(REPLACE " " ";" cost_test "${cost_test}")

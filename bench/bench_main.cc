@@ -3,7 +3,7 @@
 // (validation/support/test_cases.h), clamped and (assembly, residual) on its articulated
 // root chain, over the element count. Run single-threaded, e.g.
 //   taskset -c 1 build/bench/rotorbeam_bench --benchmark_min_time=0.2
-// Results and findings: bench/RESULTS.md.
+// What each measures: bench/README.md; the figures: docs/performance.md.
 
 #include <benchmark/benchmark.h>
 
@@ -36,11 +36,10 @@ rotorbeam::Model MakeModel(int elements, Root root = Root::clamped) {
   return rotorbeam::BuildModel(c);
 }
 
-// The model and its rotating equilibrium, computed outside the timed loops. SolveEquilibrium
-// from zero needs 30-75 s at N >= 80 (its |R|-decrease line search crawls, see RESULTS.md),
-// so the setup takes plain full Newton steps (stiffness-only Linearize + SparseLU, what the
-// library's Newton assembles too) down to the round-off floor and hands the result to
-// SolveEquilibrium as its start, which accepts it (or refines it).
+// The model and its rotating equilibrium, computed outside the timed loops: plain full Newton
+// steps (stiffness-only Linearize + SparseLU, what the library's Newton assembles too) down
+// to the round-off floor, handed to SolveEquilibrium as its start, which accepts it (or
+// refines it), so that the set-up does not depend on the library's Newton path.
 struct Setup {
   rotorbeam::Model model;
   Eigen::VectorXd q;

@@ -24,7 +24,7 @@ using testing::kUh60aOmega;
 // Published branches and ours are matched in frequency order at 100%: the published values
 // are in increasing order there (checked), and tracking ours from 30% to 100% keeps them in
 // that order too (the next test), so tracking and frequency order pair them alike.
-TEST(Uh60a, FanPlotAt100PercentSpeedWithinIssue5Criteria) {
+TEST(Uh60a, FanPlotAt100PercentSpeedWithinTheValidationCriteria) {
   const FanPlot fan = ReadFanPlot(testing::Uh60aFanPlotPath());
   const std::vector<double> published = fan.At(1.0);
   ASSERT_EQ(fan.labels, (std::vector<std::string>{"l1", "f1", "f2", "f3", "f4", "t1", "f5"}));
@@ -89,6 +89,14 @@ TEST(Uh60a, TrackedBranchesKeepTheirFrequencyOrderFrom30To100Percent) {
       EXPECT_NE(expected[i].find(published), std::string::npos) << published << " " << i;
     }
   }
+  // The coupled cluster's labels from the modes' own energy shares at 100% speed, so that
+  // the names above are the physics' and not the labeller's alone.
+  const EnergyFractions &t1 = b[3]->energy.back(), &l2 = b[4]->energy.back(),
+                        &f4 = b[5]->energy.back();
+  EXPECT_GT(t1.torsion, 0.55);
+  EXPECT_GT(t1.flap, 0.3);
+  EXPECT_GT(l2.lag, 0.8);
+  EXPECT_GT(f4.flap, 0.75);
   EXPECT_TRUE(b[1]->rigid);  // the flap hinge mode of the stiff-in-flap blade
   EXPECT_EQ(b[0]->type, ModeType::lag);
   EXPECT_EQ(b[1]->type, ModeType::flap);

@@ -518,6 +518,21 @@ class Map {
     return *value;
   }
 
+  /// The one entry whose key is among `keys`, or nullptr when there is none; a second one
+  /// fails with the message `twice(first key, second key)`.
+  template <typename F>
+  const Entry* OneOf(const std::vector<std::string_view>& keys, F&& twice) const {
+    const Entry* found = nullptr;
+    for (const Entry& entry : entries_) {
+      if (!Contains(keys, entry.key)) continue;
+      if (found != nullptr) {
+        reader_.Fail(entry.key_node, Path(entry.key), twice(found->key, entry.key));
+      }
+      found = &entry;
+    }
+    return found;
+  }
+
   std::string Path(std::string_view key) const { return Member(path_, key); }
   const std::vector<Entry>& entries() const { return entries_; }
   const YAML::Node& node() const { return node_; }
@@ -646,17 +661,12 @@ double Reader::ReadArcLength(const YAML::Node& node, const std::string& path, do
 /// own words).
 double Reader::ReadStation(const Map& m, const AxisStations& axis, double tip_tol,
                            bool check_s_range) const {
-  const Map::Entry* given = nullptr;
-  for (const auto& entry : m.entries()) {
-    if (entry.key != "s" && entry.key != "r" && entry.key != "r_R") continue;
-    if (given != nullptr) {
-      Fail(entry.key_node, m.Path(entry.key),
-           fmt::format("expected exactly one of s, r, r_R (the station by arc length, radius or "
-                       "fraction of the radius), got both '{}' and '{}'",
-                       given->key, entry.key));
-    }
-    given = &entry;
-  }
+  const Map::Entry* given =
+      m.OneOf({"s", "r", "r_R"}, [](const std::string& first, const std::string& second) {
+        return fmt::format("expected exactly one of s, r, r_R (the station by arc length, "
+                           "radius or fraction of the radius), got both '{}' and '{}'",
+                           first, second);
+      });
   if (given == nullptr) {
     Fail(m.node(), m.Path("s"),
          "missing the station: expected one of the keys s (arc length along the axis, m), r "
@@ -822,17 +832,12 @@ RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) c
   static const std::vector<std::string_view> kKinds = {"offset", "hinge", "rotate", "rigid_body"};
   const Map m(*this, node, path, kRootStepKeys,
               "a root step (a map with one of the keys offset, hinge, rotate, rigid_body)");
-  const Map::Entry* kind = nullptr;
-  for (const Map::Entry& entry : m.entries()) {
-    if (!Contains(kKinds, entry.key)) continue;
-    if (kind != nullptr) {
-      Fail(entry.key_node, m.Path(entry.key),
-           fmt::format("a root step is exactly one of offset, hinge, rotate, rigid_body; this "
-                       "one is already '{}' (make '{}' a list item of its own)",
-                       kind->key, entry.key));
-    }
-    kind = &entry;
-  }
+  const Map::Entry* kind =
+      m.OneOf(kKinds, [](const std::string& first, const std::string& second) {
+        return fmt::format("a root step is exactly one of offset, hinge, rotate, rigid_body; "
+                           "this one is already '{}' (make '{}' a list item of its own)",
+                           first, second);
+      });
   if (kind == nullptr) {
     Fail(node, path, "expected a root step with one of the keys offset, hinge, rotate, rigid_body");
   }
