@@ -26,8 +26,8 @@ constexpr int kFrameMotionVars = 12;
 /// What CalcElementTerms computes besides the loads Q.
 enum class ElementDerivatives {
   none,  ///< Q alone (a residual)
-  /// and the flexible rows of M, dQ/dq, dQ/dqd (a linearization on a frame of prescribed
-  /// motion, whose rigid-body rows are reactions)
+  /// and the flexible rows of M, dQ/dq, dQ/dqd, their rigid-body rows left zero (a
+  /// linearization on a frame of prescribed motion, whose rigid-body rows are reactions)
   flexible_state,
   /// and every row of M, dQ/dq, dQ/dqd and dQ/d(frame motion) (a frame that moves with
   /// hinge angles)
