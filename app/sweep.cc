@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>

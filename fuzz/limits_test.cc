@@ -164,6 +164,12 @@ TEST(CaseLimits, ListsAndTheMeshHaveCaps) {
   ExpectRefused("root: [" + Repeat("{offset: [0, 0, 0]}", 1001, ", ") + "]\n" +
                     Blade(kAxis, kSections, kMesh),
                 "root", "at most 1000 root steps, got 1001");
+  const std::string hinge = "{hinge: flap, stiffness: 1.0e4}";
+  EXPECT_NO_THROW(ReadCaseString("root: [" + Repeat(hinge, 32, ", ") + "]\n" +
+                                     Blade(kAxis, kSections, kMesh),
+                                 "hinges.yaml"));
+  ExpectRefused("root: [" + Repeat(hinge, 33, ", ") + "]\n" + Blade(kAxis, kSections, kMesh),
+                "root[32]", "at most 32 hinges per blade, this is hinge 33");
 }
 
 /// Peak resident memory of this process so far [MB].

@@ -35,10 +35,11 @@ CampbellOut RunCampbell(const Case& in, const std::optional<std::vector<double>>
       }
     }
   } else if (range) {
-    if (range->size() != 3 || (*range)[2] != std::floor((*range)[2])) {
+    const double count = range->size() == 3 ? (*range)[2] : 0.5;
+    if (!(count >= 0 && count <= 1e9) || count != std::floor(count)) {  // before the cast
       BadArgument("omega_range", "expected (start, stop, count), count an integer");
     }
-    w = SpeedRange((*range)[0], (*range)[1], static_cast<long>((*range)[2]));
+    w = SpeedRange((*range)[0], (*range)[1], static_cast<long>(count));
   } else {
     w = SpeedRange(0, c.rotor.omega, 11);  // the CLI's default 0:omega:11
   }

@@ -247,7 +247,10 @@ void RegisterCase(py::module_& m) {
   m.def(
       "import_bmodes",
       [](const std::string& bmi_path, const std::optional<std::string>& out) {
-        const BModesImport imported = ImportBModes(bmi_path, out ? *out : bmi_path);
+        // Without `out` the case has no file of its own: its provenance names the text made
+        // from the BModes file, not the BModes file itself.
+        const BModesImport imported =
+            ImportBModes(bmi_path, out ? *out : bmi_path + " (generated case)");
         if (out) WriteFileAtomically(*out, imported.yaml);
         return imported.c;
       },

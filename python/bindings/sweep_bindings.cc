@@ -35,6 +35,9 @@ SweepOut RunSweep(const Case& in, const std::optional<std::vector<double>>& pitc
                   const std::optional<std::vector<double>>& speeds, int modes,
                   std::optional<double> omega, const std::optional<std::string>& sf,
                   int max_iterations) {
+  if (omega && !pitch) {
+    BadArgument("omega", "a speed sweep sets the rotor speed itself: give omega with pitch only");
+  }
   const Case c = WithOverrides(in, omega, sf);
   SweepRequest request;
   request.equilibrium = NewtonOptions(max_iterations);
@@ -49,11 +52,14 @@ SweepOut RunSweep(const Case& in, const std::optional<std::vector<double>>& pitc
   } else if (speeds) {
     request.values = Values("speeds", *speeds, 0, 1e6);
   } else {
-    if (omega_range->size() != 3 || (*omega_range)[2] != std::floor((*omega_range)[2])) {
+    const double count = omega_range->size() == 3 ? (*omega_range)[2] : 0.5;
+    if (!(count >= 0 && count <= 1e9) || count != std::floor(count)) {  // before the cast
       BadArgument("omega_range", "expected (start, stop, count), count an integer");
     }
-    request.values = SpeedRange((*omega_range)[0], (*omega_range)[1],
-                                static_cast<long>((*omega_range)[2]));
+    request.values = Values("omega_range",
+                            SpeedRange((*omega_range)[0], (*omega_range)[1],
+                                       static_cast<long>(count)),
+                            0, 1e6);
   }
   SweepResult result;
   bool interrupted_by_python = false;
@@ -182,7 +188,9 @@ void RegisterSweep(py::module_& m) {
         "started from the previous converged one: exactly one of pitch (a list of collective\n"
         "pitch angles [deg], at omega), omega_range = (start, stop, count) [rad/s] or speeds (a\n"
         "list [rad/s]); modes: the lowest modes at each point. A failed point does not raise:\n"
-        "see Sweep.converged and Sweep.messages. A case without a pitch input raises InputError.");
+        "see Sweep.converged and Sweep.messages. A case without a pitch input raises InputError.\n"
+        "Ctrl-C stops the sweep after the current point and raises KeyboardInterrupt (the\n"
+        "points done are not returned; the CLI keeps them).");
 }
 
 }  // namespace rotorbeam::python

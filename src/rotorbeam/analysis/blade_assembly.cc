@@ -61,7 +61,8 @@ Vector6d RigidBodyWrench(const RigidBodySpec& rb, const FrameMotion& m, Matrix6x
   return w;
 }
 
-// Where blade rows and columns go: full index -> generalized index (-1: the clamped root node).
+// Where blade rows and columns go: full index -> generalized index (negative: the clamped
+// root node's DOFs, which have none).
 int Generalized(int full) { return full - kNodeDofs; }
 
 void Scatter(int o, const Matrix16d& m, Triplets* t) {

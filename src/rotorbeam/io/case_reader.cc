@@ -51,6 +51,10 @@ constexpr std::size_t kMaxYamlNodes = 250'000;
 constexpr std::size_t kMaxNestingDepth = 32;    // a case nests 8 deep at most
 constexpr std::size_t kMaxScalarLength = 4096;  // every key and value, the name too
 constexpr std::size_t kMaxRootSteps = 1000;
+// Each hinge borders every element's rows of the linearization (32 entries per element and
+// hinge, in four sparse matrices) and adds three directions of the chain's derivatives: 32
+// hinges on 2000 elements are about 0.1 GB. A real chain has up to six.
+constexpr int kMaxHinges = 32;
 // Axis vertices away from a mesh node and section jumps add mesh nodes: at most 2000 + 998 +
 // 999 elements, about 25 kB each. A vertex at a node adds none, so there may be as many axis
 // points as mesh nodes (an imported blade's twist given at each of its nodes, say).
@@ -822,8 +826,13 @@ std::vector<RootStep> Reader::ReadRoot(const YAML::Node& node, const std::string
   CheckList(node, path, 0, kMaxRootSteps, "root steps");
   std::vector<RootStep> steps;
   steps.reserve(node.size());
+  int hinges = 0;
   for (std::size_t i = 0; i < node.size(); ++i) {
     steps.push_back(ReadRootStep(node[i], Index(path, i)));
+    if (steps.back().kind == RootStep::Kind::hinge && ++hinges > kMaxHinges) {
+      Fail(node[i], Index(path, i),
+           fmt::format("at most {} hinges per blade, this is hinge {}", kMaxHinges, hinges));
+    }
   }
   return steps;
 }

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <numbers>
 
-
 namespace rotorbeam {
 
 RootChain MakeRootChain(const std::vector<RootStep>& root) {

@@ -7,8 +7,10 @@
 // The kinematics are recursive, each frame's quantities in its own components: angular
 // velocity omega and acceleration alpha, origin velocity v and acceleration a (absolute,
 // the hub centre fixed), gravity g, and, for each hinge upstream, its axis n_j and a point o_j
-// on it. They are templates so that automatic differentiation gives the velocity Jacobians
-// (partial velocities) and the terms linear in beta'' that make the mass matrix rows of eq. (1).
+// on it. They are templates so that automatic differentiation (mbs/chain_jacobian.h) gives
+// their derivatives by the hinge angles, rates and accelerations: the frame motion's terms
+// linear in beta'' make the mass matrix rows of eq. (1). The partial velocities themselves
+// are n_j and n_j x (0 - o_j) (analysis/blade_assembly.cc).
 
 #include <Eigen/Core>
 #include <string>

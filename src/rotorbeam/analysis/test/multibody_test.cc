@@ -5,7 +5,10 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 
 #include "rotorbeam/analysis/blade_system.h"
 #include "support/test_cases.h"
@@ -60,9 +63,36 @@ Eigen::MatrixXd Differences(const MovingState& s, int which) {
   return fd;
 }
 
+// A Jacobian against its central differences of step h, whole and in its hinge rows and
+// hinge columns each against their own size: the elastic stiffness dominates the whole K by
+// orders of magnitude, so that an error in the hinge terms alone could hide in it. A block
+// is held to tol of its size or to the differences' round-off, whichever is larger: each of
+// its columns has the error eps |R| / h (R the residual, r0 at the state), its rows less.
+void ExpectClose(const Eigen::MatrixXd& A, const Eigen::MatrixXd& fd, int hinges, double tol,
+                 double h, const Eigen::VectorXd& r0, const char* what) {
+  const double round_off =
+      10 * std::numeric_limits<double>::epsilon() * r0.norm() * std::sqrt(hinges) / h;
+  EXPECT_LT((A - fd).norm(), tol * A.norm()) << what;
+  EXPECT_LT((A - fd).bottomRows(hinges).norm(),
+            std::max(tol * A.bottomRows(hinges).norm(), round_off))
+      << what << ", hinge rows";
+  EXPECT_LT((A - fd).rightCols(hinges).norm(),
+            std::max(tol * A.rightCols(hinges).norm(), round_off))
+      << what << ", hinge columns";
+}
+
 TEST(Multibody, JacobiansMatchCentralDifferencesWithHingesAndARigidBody) {
-  const MovingState s = SomeMovingState();
+  // with a point load at s = 1.2 m (of 2.0), whose moments about the hinges move with the
+  // blade's deflection and the hinge axes
+  Case c = testing::ArticulatedBladeCase();
+  ExternalLoad load;
+  load.s = 1.2;
+  load.force = Eigen::Vector3d(30.0, -200.0, 500.0);
+  load.moment = Eigen::Vector3d(40.0, 15.0, -25.0);
+  c.blade.loads.push_back(load);
+  const MovingState s = SomeMovingState(c);
   ASSERT_EQ(s.model.hinge_count(), 3);
+  ASSERT_EQ(s.model.loads.size(), 1u);
   const Linearization lin = EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::all);
   const Eigen::VectorXd r0 =
       EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::none).residual;
@@ -71,9 +101,9 @@ TEST(Multibody, JacobiansMatchCentralDifferencesWithHingesAndARigidBody) {
   // K by h = 1e-7 (truncation and round-off both ~1e-7 relative). R is quadratic in z' and
   // linear in z'', so central differences have no truncation error there: large steps
   // (1e-2, 1) leave only the round-off of R (|R| ~ 1e4 N), ~1e-10 relative.
-  EXPECT_LT((K - Differences(s, 0)).norm(), 1e-6 * K.norm());
-  EXPECT_LT((D - Differences(s, 1)).norm(), 1e-9 * D.norm());
-  EXPECT_LT((M - Differences(s, 2)).norm(), 1e-9 * M.norm());
+  ExpectClose(K, Differences(s, 0), 3, 1e-6, 1e-7, r0, "K");
+  ExpectClose(D, Differences(s, 1), 3, 1e-9, 1e-2, r0, "D");
+  ExpectClose(M, Differences(s, 2), 3, 1e-9, 1.0, r0, "M");
   // the hinge rows and columns are really there
   const int nf = s.model.flexible_dofs();
   EXPECT_GT(K.bottomRows(3).norm(), 0.0);
@@ -109,9 +139,10 @@ TEST(Multibody, JacobiansMatchCentralDifferencesWithOneTwoFourAndSixHinges) {
         EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::none).residual;
     EXPECT_LT((lin.residual - r0).norm(), 1e-12 * r0.norm()) << count << " hinges";
     const Eigen::MatrixXd K = lin.K, D = lin.D, M = lin.M;
-    EXPECT_LT((K - Differences(s, 0)).norm(), 1e-6 * K.norm()) << count << " hinges";
-    EXPECT_LT((D - Differences(s, 1)).norm(), 1e-9 * D.norm()) << count << " hinges";
-    EXPECT_LT((M - Differences(s, 2)).norm(), 1e-9 * M.norm()) << count << " hinges";
+    SCOPED_TRACE(std::to_string(count) + " hinges");
+    ExpectClose(K, Differences(s, 0), count, 1e-6, 1e-7, r0, "K");
+    ExpectClose(D, Differences(s, 1), count, 1e-9, 1e-2, r0, "D");
+    ExpectClose(M, Differences(s, 2), count, 1e-9, 1.0, r0, "M");
     const int nf = s.model.flexible_dofs();
     EXPECT_GT(K.bottomRows(count).norm(), 0.0);
     EXPECT_GT(M.topRightCorner(nf, count).norm(), 0.0);
