@@ -36,7 +36,7 @@ SweepOut RunSweep(const Case& in, const std::optional<std::vector<double>>& pitc
                   std::optional<double> omega, const std::optional<std::string>& sf,
                   int max_iterations) {
   if (omega && !pitch) {
-    BadArgument("omega", "a speed sweep sets the rotor speed itself: give omega with pitch only");
+    BadArgument("omega", "expected with pitch only (a speed sweep sets the rotor speed itself)");
   }
   const Case c = WithOverrides(in, omega, sf);
   SweepRequest request;

@@ -80,6 +80,9 @@ def test_a_case_without_pitch_input_cannot_be_swept_in_pitch():
     ({"speeds": [1.0], "modes": -1}, "modes"),
     ({"speeds": [1.0], "max_iterations": 0}, "max_iterations"),
     ({"speeds": [1.0], "shape_functions": "none"}, "shape_functions"),
+    ({"speeds": [1.0], "omega": 10.0}, "omega"),
+    ({"omega_range": (0, 10, 10001)}, "omega_range"),
+    ({"omega_range": (0, 10, float("inf"))}, "omega_range"),
 ])
 def test_bad_arguments_are_input_errors_naming_the_argument(kwargs, key_path):
     with pytest.raises(rotorbeam.InputError) as info:
