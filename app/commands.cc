@@ -26,12 +26,6 @@
 namespace rotorbeam {
 namespace {
 
-// Console text goes to stdout unless the JSON does, or --quiet.
-void Say(const AnalysisOptions& opt, const std::string& text) {
-  if (opt.quiet) return;
-  (opt.json == "-" ? std::cerr : std::cout) << text;
-}
-
 void WriteJson(const AnalysisOptions& opt, const nlohmann::json& j) {
   if (!opt.json.empty()) WriteFileAtomically(opt.json, j.dump(2) + "\n");
 }
@@ -56,6 +50,11 @@ EquilibriumOptions NewtonOptions(const AnalysisOptions& opt) {
 }
 
 }  // namespace
+
+void Say(const AnalysisOptions& opt, const std::string& text) {
+  if (opt.quiet) return;
+  (opt.json == "-" ? std::cerr : std::cout) << text;
+}
 
 void WarnIfUnstable(double omega, const std::string& instability) {
   if (instability.empty()) return;

@@ -58,6 +58,9 @@ struct SimulateOptions {
 /// Reads a case and applies the command-line overrides.
 Case LoadCase(const std::string& path, const AnalysisOptions& opt);
 
+/// Console text: to stdout unless the JSON goes there, nothing with --quiet.
+void Say(const AnalysisOptions& opt, const std::string& text);
+
 /// Prints `rotorbeam: warning: ...` on stderr where the equilibrium at omega is unstable
 /// (`instability` from ModesResult; empty: nothing).
 void WarnIfUnstable(double omega, const std::string& instability);

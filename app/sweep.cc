@@ -28,12 +28,6 @@ std::atomic<bool> g_interrupted{false};
 
 extern "C" void OnSweepInterrupt(int) { g_interrupted = true; }
 
-// Console text goes to stdout unless the JSON does, or --quiet.
-void Say(const AnalysisOptions& opt, const std::string& text) {
-  if (opt.quiet) return;
-  (opt.json == "-" ? std::cerr : std::cout) << text;
-}
-
 double Clock() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
       .count();

@@ -81,8 +81,9 @@ void SetCounters(benchmark::State& state, const rotorbeam::Model& model) {
   state.SetComplexityN(state.range(0));
 }
 
-void BM_AssembleTerms(benchmark::State& state) {
-  const Setup s = MakeSetup(state);
+// One Linearize (residual, K, D, M, K_elastic) or one residual alone, at the equilibrium.
+void Assemble(benchmark::State& state, Root root) {
+  const Setup s = MakeSetup(state, root);
   const rotorbeam::BladeDrive motion = rotorbeam::SteadyDrive(s.model, kOmega);
   for (auto _ : state) {
     rotorbeam::Linearization lin = rotorbeam::Linearize(s.model, s.q, motion);
@@ -91,18 +92,8 @@ void BM_AssembleTerms(benchmark::State& state) {
   SetCounters(state, s.model);
 }
 
-void BM_AssembleArticulated(benchmark::State& state) {
-  const Setup s = MakeSetup(state, Root::articulated);
-  const rotorbeam::BladeDrive motion = rotorbeam::SteadyDrive(s.model, kOmega);
-  for (auto _ : state) {
-    rotorbeam::Linearization lin = rotorbeam::Linearize(s.model, s.q, motion);
-    benchmark::DoNotOptimize(lin);
-  }
-  SetCounters(state, s.model);
-}
-
-void BM_ResidualArticulated(benchmark::State& state) {
-  const Setup s = MakeSetup(state, Root::articulated);
+void Residual(benchmark::State& state, Root root) {
+  const Setup s = MakeSetup(state, root);
   const rotorbeam::BladeDrive motion = rotorbeam::SteadyDrive(s.model, kOmega);
   for (auto _ : state) {
     Eigen::VectorXd r = rotorbeam::CalcResidual(s.model, s.q, motion);
@@ -112,16 +103,10 @@ void BM_ResidualArticulated(benchmark::State& state) {
   SetCounters(state, s.model);
 }
 
-void BM_Residual(benchmark::State& state) {
-  const Setup s = MakeSetup(state);
-  const rotorbeam::BladeDrive motion = rotorbeam::SteadyDrive(s.model, kOmega);
-  for (auto _ : state) {
-    Eigen::VectorXd r = rotorbeam::CalcResidual(s.model, s.q, motion);
-    benchmark::DoNotOptimize(r.data());
-    benchmark::ClobberMemory();
-  }
-  SetCounters(state, s.model);
-}
+void BM_AssembleTerms(benchmark::State& state) { Assemble(state, Root::clamped); }
+void BM_AssembleArticulated(benchmark::State& state) { Assemble(state, Root::articulated); }
+void BM_Residual(benchmark::State& state) { Residual(state, Root::clamped); }
+void BM_ResidualArticulated(benchmark::State& state) { Residual(state, Root::articulated); }
 
 void BM_Equilibrium(benchmark::State& state) {
   const rotorbeam::Model model = MakeModel(static_cast<int>(state.range(0)));

@@ -33,6 +33,13 @@ Eigen::RowVectorXd HingeMomentByAxis(const FrameJacobian& f, int j, const Vector
   return (M - f.o[j].cross(F)).transpose() * f.dn[j] + f.n[j].cross(F).transpose() * f.d_o[j];
 }
 
+// P_j of every hinge upstream of the frame, once per evaluation.
+std::vector<RowVector6d> PartialVelocities(const FrameJacobian& f) {
+  std::vector<RowVector6d> P;
+  for (int j = 0; j < static_cast<int>(f.n.size()); ++j) P.push_back(PartialVelocity(f, j));
+  return P;
+}
+
 // A rigid body of the chain in its frame: the wrench of gravity and inertia m (g - a_c) at
 // the cg c and -(I alpha + omega x I omega), about the frame's origin, and its derivatives by
 // the frame's motion (a, omega, alpha, g).
@@ -129,6 +136,7 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
   const ChainJacobian chain =
       EvaluateChainJacobian(model.chain, hub, b, bd, bdd, need_k && nh > 0);
   const FrameJacobian& ffr = chain.ffr;
+  const std::vector<RowVector6d> P_ffr = PartialVelocities(ffr);
 
   Eigen::VectorXd r = Eigen::VectorXd::Zero(model.full_dofs()), f_int = r;
   Eigen::VectorXd rh = Eigen::VectorXd::Zero(nh);
@@ -167,13 +175,13 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
     const Vector6d w = t.Q.head<kRigidRows>();
     r.segment<kElementDofs>(o) += fe - t.Q.tail<kElementDofs>();
     f_int.segment<kElementDofs>(o) += fe;
-    for (int j = 0; j < nh; ++j) rh(j) -= PartialVelocity(ffr, j) * w;
+    for (int j = 0; j < nh; ++j) rh(j) -= P_ffr[j] * w;
     if (!need_k) continue;
     Scatter(o, ke - t.dQ_dq.bottomRows<kElementDofs>(), &tk);
     if (nh > 0) {
       dQf_dx.noalias() = t.dQ_dm.bottomRows<kElementDofs>() * ffr.dm;
       for (int j = 0; j < nh; ++j) {
-        const RowVector6d P = PartialVelocity(ffr, j);
+        const RowVector6d& P = P_ffr[j];
         h_q.row(j) = P * t.dQ_dq.topRows<kRigidRows>();
         h_qd.row(j) = P * t.dQ_dqd.topRows<kRigidRows>();
         h_M.row(j) = P * t.M.topRows<kRigidRows>();
@@ -209,7 +217,7 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
     w.head<3>() = F;
     w.tail<3>() = Mo + u.cross(F);
     for (int j = 0; j < nh; ++j) {
-      rh(j) -= PartialVelocity(ffr, j) * w;
+      rh(j) -= P_ffr[j] * w;
       if (!need_k) continue;
       // d/dq n.(u x F) = (F x n)^T S_tra
       const Eigen::Matrix<double, 1, 16> row = F.cross(ffr.n[j]).transpose() * S.topRows<3>();
