@@ -1,14 +1,13 @@
 #include "commands.h"
 
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <fmt/format.h>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
 
 #include "console.h"
+#include "interrupt.h"
 #include "plotting.h"
 #include "rotorbeam/analysis/campbell.h"
 #include "rotorbeam/mbs/input_error.h"
@@ -178,11 +177,6 @@ void Progress(const AnalysisOptions& opt, const char* what, int done, int all) {
             << std::flush;
 }
 
-// Ctrl-C during a sweep: the current speed is finished, the completed ones are kept.
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void OnCampbellInterrupt(int) { g_interrupted = true; }
-
 }  // namespace
 
 int RunCampbell(const std::string& path, const AnalysisOptions& opt,
@@ -204,24 +198,25 @@ int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt)
                         : ShapeFunctions::complemented,
                     {}});
   }
-  g_interrupted = false;
-  const auto previous = std::signal(SIGINT, OnCampbellInterrupt);
   std::vector<std::string> warnings;
-  for (auto& [sf, result] : runs) {
-    c.model.shape_functions = sf;
-    const Model m = BuildModel(c);
-    if (&result == &runs.front().second) warnings = WarnIfUnhealthy(c, m);
-    result = SolveCampbell(
-        m, omega, opt.mode_count, [&](int done, int all) { Progress(opt, "campbell", done, all); },
-        [] { return !g_interrupted.load(); }, NewtonOptions(opt));
-    if (!result.ok) {
-      std::signal(SIGINT, previous);
-      std::cerr << "rotorbeam: campbell failed " << result.message << "\n";
-      return 1;
+  {
+    // Ctrl-C: the speed under way is finished, the completed ones are kept.
+    const InterruptScope ctrl_c;
+    for (auto& [sf, result] : runs) {
+      c.model.shape_functions = sf;
+      const Model m = BuildModel(c);
+      if (&result == &runs.front().second) warnings = WarnIfUnhealthy(c, m);
+      result = SolveCampbell(
+          m, omega, opt.mode_count,
+          [&](int done, int all) { Progress(opt, "campbell", done, all); },
+          [&] { return !ctrl_c.interrupted(); }, NewtonOptions(opt));
+      if (!result.ok) {
+        std::cerr << "rotorbeam: campbell failed " << result.message << "\n";
+        return 1;
+      }
+      if (result.interrupted) break;  // an overlay sweep is not started
     }
-    if (result.interrupted) break;  // an overlay sweep is not started
   }
-  std::signal(SIGINT, previous);
   if (runs.front().second.interrupted) runs.resize(1);
   const CampbellResult& main = runs.front().second;
   for (size_t k = 0; k < main.instability.size(); ++k)

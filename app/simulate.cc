@@ -2,9 +2,7 @@
 // file and, for --json, to temporary files that are copied into the JSON at the end (both
 // renamed into place when complete), so that memory stays flat however long the run.
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
@@ -13,6 +11,7 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "rotorbeam/analysis/modal_model.h"
 #include "rotorbeam/analysis/simulation.h"
 #include "rotorbeam/io/atomic_file.h"
@@ -21,13 +20,6 @@
 #include "rotorbeam/mbs/model.h"
 
 namespace rotorbeam {
-namespace {
-
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void OnInterrupt(int) { g_interrupted = true; }
-
-}  // namespace
 
 int RunSimulate(const std::string& path, const AnalysisOptions& opt, const SimulateOptions& sopt) {
   const Case c = LoadCase(path, opt);
@@ -86,12 +78,12 @@ int RunSimulate(const std::string& path, const AnalysisOptions& opt, const Simul
                 << std::flush;
     }
   };
-  g_interrupted = false;
-  const auto previous = std::signal(SIGINT, OnInterrupt);
-  const auto keep_going = [] { return !g_interrupted.load(); };
-  const SimulationResult r =
-      modal ? SimulateModal(m, *modal, so, sink, keep_going) : Simulate(m, so, sink, keep_going);
-  std::signal(SIGINT, previous);
+  const SimulationResult r = [&] {
+    const InterruptScope ctrl_c;  // Ctrl-C: the record ends at the step under way
+    const auto keep_going = [&] { return !ctrl_c.interrupted(); };
+    return modal ? SimulateModal(m, *modal, so, sink, keep_going)
+                 : Simulate(m, so, sink, keep_going);
+  }();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (progress && wall > 1.0) std::cerr << "\n";

@@ -1,15 +1,14 @@
 // `rotorbeam sweep`: the equilibrium (and optionally the lowest modes) over collective pitch
 // or rotor speed (analysis/sweep.h), its table, JSON, CSV and picture.
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 #include <unistd.h>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "plotting.h"
 #include "rotorbeam/analysis/sweep.h"
 #include "rotorbeam/io/atomic_file.h"
@@ -22,11 +21,6 @@ namespace rotorbeam {
 namespace {
 
 constexpr long kMaxPoints = 10000;
-
-// Ctrl-C: the current point is finished, the completed ones are kept (as simulate does).
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void OnSweepInterrupt(int) { g_interrupted = true; }
 
 double Clock() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
@@ -135,27 +129,28 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
   bool said = false;
   int done = 0;
   const int all = static_cast<int>(values.size() * choices.size());
-  // After each point: the progress, an instability said as found, Ctrl-C.
-  const auto after_point = [&](const SweepPoint& p) {
-    if (p.modes && p.modes->ok) WarnIfUnstable(p.eq.omega, p.modes->instability);
-    ++done;
-    const double now = Clock();
-    if (progress && now - t0 > 1.0 && (now - t_last > 0.5 || done == all)) {
-      t_last = now;
-      said = true;
-      std::cerr << fmt::format("\rsweep: {}/{} points", done, all) << std::flush;
-    }
-    return !g_interrupted;
-  };
   std::vector<SweepResult> runs;
-  g_interrupted = false;
-  const auto previous = std::signal(SIGINT, OnSweepInterrupt);
-  for (ShapeFunctions sf : choices) {
-    c.model.shape_functions = sf;
-    runs.push_back(SolveSweep(c, request, after_point));
-    if (g_interrupted) break;  // an overlay sweep is not started
+  {
+    const InterruptScope ctrl_c;
+    // After each point: the progress, an instability said as found, Ctrl-C (the point under
+    // way is finished, the completed ones are kept).
+    const auto after_point = [&](const SweepPoint& p) {
+      if (p.modes && p.modes->ok) WarnIfUnstable(p.eq.omega, p.modes->instability);
+      ++done;
+      const double now = Clock();
+      if (progress && now - t0 > 1.0 && (now - t_last > 0.5 || done == all)) {
+        t_last = now;
+        said = true;
+        std::cerr << fmt::format("\rsweep: {}/{} points", done, all) << std::flush;
+      }
+      return !ctrl_c.interrupted();
+    };
+    for (ShapeFunctions sf : choices) {
+      c.model.shape_functions = sf;
+      runs.push_back(SolveSweep(c, request, after_point));
+      if (ctrl_c.interrupted()) break;  // an overlay sweep is not started
+    }
   }
-  std::signal(SIGINT, previous);
   if (said) std::cerr << "\n";
   const bool interrupted = runs.front().points.size() < values.size();
   if (interrupted || runs.back().points.size() < values.size()) runs.resize(1);
