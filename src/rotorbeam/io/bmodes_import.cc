@@ -40,15 +40,15 @@
 namespace rotorbeam {
 namespace {
 
-constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;  // 16 MiB, as the case reader
+constexpr std::size_t kMaxBmiFileBytes = std::size_t{16} << 20;  // each file: 16 MiB
 // nselt + 1 axis points and at least nselt elements: within the case reader's 2001 axis
 // points and 2000 elements (docs/case-file.md).
-constexpr int kMaxElements = 2000;
+constexpr int kMaxBmiElements = 2000;
 // Each BModes element is split into equal rotorbeam elements, at least this many over the
 // blade (docs/bmodes.md, "Mesh"): rotorbeam's cubic Hermite elements then put the six
 // lowest modes of BModes' Test01 within 0.1% of a mesh twice as fine.
 constexpr int kMinElements = 96;
-constexpr int kMaxSections = 100000;
+constexpr int kMaxBmiSections = 100000;
 constexpr double kEndTol = 1e-9;  // sec_loc / el_loc within this of 0 or 1 are taken as 0, 1
 constexpr double kInertiaTol = 1e-12;  // relative, realizability of the tip-mass inertia
 constexpr double kDegToRad = std::numbers::pi / 180.0;
@@ -212,7 +212,7 @@ std::string ReadWholeFile(const std::string& path, const std::string& what,
   std::array<char, 65536> buffer;
   while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
     text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) fail("larger than the limit of 16 MiB");
+    if (text.size() > kMaxBmiFileBytes) fail("larger than the limit of 16 MiB");
   }
   if (in.bad()) fail("read error");
   return text;
@@ -269,7 +269,7 @@ class MainFileParser {
       values_[name] = {line.tokens[0], line.number};
       b.lines.emplace_back(name, line.number);
       if (name == "nselt") {
-        const int nselt = Integer("nselt", 1, kMaxElements);
+        const int nselt = Integer("nselt", 1, kMaxBmiElements);
         el_loc_count = nselt + 1;
         el_loc_line = line.number;
       }
@@ -493,8 +493,8 @@ std::vector<BModesSection> ParseSectionFile(const std::string& text, const std::
         continue;
       }
       const std::optional<double> n = ParseNumber(line.tokens[0]);
-      if (!n || *n != std::floor(*n) || *n < 2 || *n > kMaxSections) {
-        fail("n_secs", fmt::format("expected an integer in [2, {}], got '{}'", kMaxSections,
+      if (!n || *n != std::floor(*n) || *n < 2 || *n > kMaxBmiSections) {
+        fail("n_secs", fmt::format("expected an integer in [2, {}], got '{}'", kMaxBmiSections,
                                    line.tokens[0]),
              line.number);
       }
@@ -671,7 +671,7 @@ int ElementSplit(const BModesBlade& b) {
 
 std::string Num(double x) { return fmt::format("{}", x == 0.0 ? 0.0 : x); }
 
-std::string Quoted(const std::string& s) {
+std::string YamlQuoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') out.push_back('\\');
@@ -824,7 +824,7 @@ std::string WriteBModesCaseYaml(const BModesBlade& b, const Case& c) {
        "# toward the trailing edge) are turned into rotorbeam's (leading edge up; xi toward the\n"
        "# leading edge). Properties are linear between the section rows (BModes samples each\n"
        "# element at its midpoint) and the modes include Coriolis terms (BModes omits them).\n";
-  y += fmt::format("name: {}\n", Quoted(c.name));
+  y += fmt::format("name: {}\n", YamlQuoted(c.name));
   y += "rotor:\n";
   y += fmt::format("  omega: {}  # rad/s: rot_rpm {} rpm ({}) x rpm_mult {} ({})\n",
                    Num(c.rotor.omega), Num(b.rot_rpm), at("rot_rpm"), Num(b.rpm_mult),
