@@ -17,11 +17,11 @@ set(ROTORBEAM_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "interpreter of the Py
 
 # The extension is a shared object, so the static library modules it links must be
 # position-independent code.
-set_target_properties(rotorbeam_section rotorbeam_beam rotorbeam_ffr rotorbeam_mbs
+set_target_properties(rotorbeam_math rotorbeam_section rotorbeam_beam rotorbeam_ffr rotorbeam_mbs
                       rotorbeam_analysis rotorbeam_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # One translation unit per analysis: with pybind11's Eigen and STL casters each takes about a
-# minute to compile, so that the cores compile them side by side.
+# minute to compile, so that the cores compile them side by side (also in a unity build).
 pybind11_add_module(rotorbeam_python_core MODULE NO_EXTRAS
   bindings/module.cc bindings/case_bindings.cc bindings/equilibrium_bindings.cc
   bindings/modes_bindings.cc bindings/campbell_bindings.cc bindings/simulation_bindings.cc
@@ -32,7 +32,8 @@ rotorbeam_warnings(rotorbeam_python_core)
 set(ROTORBEAM_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotorbeam)
 set_target_properties(rotorbeam_python_core PROPERTIES
   OUTPUT_NAME _core
-  LIBRARY_OUTPUT_DIRECTORY ${ROTORBEAM_PYTHON_PACKAGE_DIR})
+  LIBRARY_OUTPUT_DIRECTORY ${ROTORBEAM_PYTHON_PACKAGE_DIR}
+  UNITY_BUILD OFF)
 
 # The pure-Python modules, copied next to _core (re-copied when they change).
 file(GLOB ROTORBEAM_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rotorbeam/*.py)

@@ -1,12 +1,14 @@
 #include "reference/uh60a.h"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+
+#include "rotorbeam/math/symmetric_eigen.h"
 
 namespace rotorbeam {
 namespace {
@@ -230,8 +232,7 @@ double TorsionRodFrequency(const Case& c, double omega, int elements) {
   K(0, 0) += k_root;
   M(0, 0) += I_root;
   if (!after_pitch) K(0, 0) += 1e12 * K(1, 1);  // no pitch hinge: clamped
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M, Eigen::EigenvaluesOnly);
-  return std::sqrt(eig.eigenvalues()(0)) / kTwoPi;
+  return std::sqrt(SolveSymmetricDefinite(K, M, Eigenvectors::skipped).lambda(0)) / kTwoPi;
 }
 
 }  // namespace rotorbeam

@@ -1,7 +1,6 @@
 #include "rotorbeam/analysis/modal_model.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/MatOp/SymShiftInvert.h>
@@ -14,6 +13,7 @@
 #include <stdexcept>
 
 #include "rotorbeam/analysis/blade_energy.h"
+#include "rotorbeam/math/symmetric_eigen.h"
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/time_functions.h"
 
@@ -60,13 +60,13 @@ Basis LowestModes(const SparseMatrix& K, const SparseMatrix& M, int N) {
   Basis b;
   if (4 * N > n) {
     const Eigen::MatrixXd Kd = Ks, Md = Ms;
-    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kd, Md);
-    if (es.info() != Eigen::Success) {
+    const SymmetricEigenpairs es = SolveSymmetricDefinite(Kd, Md);
+    if (!es.ok) {
       b.message = "modal model: the eigen-solution of (K, M) failed";
       return b;
     }
-    b.Phi = es.eigenvectors().leftCols(N);
-    b.lambda = es.eigenvalues().head(N);
+    b.Phi = es.X.leftCols(N);
+    b.lambda = es.lambda.head(N);
   } else {
     using Op = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
     using BOp = Spectra::SparseSymMatProd<double>;

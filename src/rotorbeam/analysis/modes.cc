@@ -13,6 +13,7 @@
 #include "rotorbeam/analysis/blade_system.h"
 #include "rotorbeam/analysis/bordered_band_lu.h"
 #include "rotorbeam/ffr/section_moments.h"
+#include "rotorbeam/math/symmetric_eigen.h"
 #include "rotorbeam/math/real_sparse_product.h"
 
 namespace rotorbeam {
@@ -214,16 +215,16 @@ std::vector<Eigen::VectorXd> FreeHingeMotions(const Model& model, const Lineariz
     Y = Eigen::HouseholderQR<Eigen::MatrixXd>(X).householderQ() * Eigen::MatrixXd::Identity(n, h);
   }
   const Eigen::MatrixXd Kr = Y.transpose() * (lin.K * Y), Mr = Y.transpose() * (lin.M * Y);
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
-      0.5 * (Kr + Kr.transpose()), 0.5 * (Mr + Mr.transpose()));
-  if (es.info() != Eigen::Success) return out;
+  const SymmetricEigenpairs es =
+      SolveSymmetricDefinite(0.5 * (Kr + Kr.transpose()), 0.5 * (Mr + Mr.transpose()));
+  if (!es.ok) return out;
   std::vector<Eigen::Index> null;
   for (Eigen::Index c = 0; c < h; ++c)
-    if (std::sqrt(std::abs(es.eigenvalues()(c))) <= lambda_free) null.push_back(c);
+    if (std::sqrt(std::abs(es.lambda(c))) <= lambda_free) null.push_back(c);
   const Eigen::Index d = static_cast<Eigen::Index>(null.size());
   if (d == 0) return out;
   Eigen::MatrixXd N(n, d), Nh(h, d);
-  for (Eigen::Index c = 0; c < d; ++c) N.col(c) = Y * es.eigenvectors().col(null[c]);
+  for (Eigen::Index c = 0; c < d; ++c) N.col(c) = Y * es.X.col(null[c]);
   for (int j = 0; j < h; ++j) Nh.row(j) = N.row(model.HingeIndex(j));
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> pivots(Nh.transpose());
   Eigen::MatrixXd B(d, d);

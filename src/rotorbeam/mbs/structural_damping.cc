@@ -1,11 +1,12 @@
 #include "rotorbeam/mbs/structural_damping.h"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "rotorbeam/ffr/element_terms.h"
+#include "rotorbeam/math/symmetric_eigen.h"
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/model.h"
 
@@ -58,10 +59,15 @@ Eigen::SparseMatrix<double> AssembleStructuralDamping(const Model& model,
   }
   // Dense: the clamped blade's modes once per model (n^3; a few ms at 20 elements).
   const Eigen::MatrixXd Md = M, Kd = K;
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kd, Md);
-  const Eigen::MatrixXd B = Md * es.eigenvectors().leftCols(r);
+  const SymmetricEigenpairs es = SolveSymmetricDefinite(Kd, Md);
+  if (!es.ok) {
+    throw InputError(source, "model.structural_damping",
+                     "the clamped blade's modes could not be computed (its mass or stiffness "
+                     "matrix is not finite or the mass matrix not positive definite)");
+  }
+  const Eigen::MatrixXd B = Md * es.X.leftCols(r);
   Eigen::VectorXd c(r);
-  for (int i = 0; i < r; ++i) c(i) = 2 * spec.ratios[i] * std::sqrt(std::max(es.eigenvalues()(i), 0.0));
+  for (int i = 0; i < r; ++i) c(i) = 2 * spec.ratios[i] * std::sqrt(std::max(es.lambda(i), 0.0));
   const Eigen::MatrixXd D = B * c.asDiagonal() * B.transpose();
   return D.sparseView(1e-14 * D.cwiseAbs().maxCoeff());
 }
