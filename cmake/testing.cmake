@@ -3,7 +3,9 @@
 option(ROTORBEAM_TESTS "build the tests and register them with CTest" ON)
 
 # rotorbeam_test(NAME SOURCES... LIBS ... [INCLUDES dirs...] [DEFINITIONS defs...]): a
-# GoogleTest executable registered with CTest (nothing where ROTORBEAM_TESTS is off).
+# GoogleTest executable registered with CTest (nothing where ROTORBEAM_TESTS is off). Its
+# files are compiled one by one, also in a unity build: each test file keeps its fixtures and
+# constants in an anonymous namespace of its own.
 include(GoogleTest)
 function(rotorbeam_test name)
   if(NOT ROTORBEAM_TESTS)
@@ -11,6 +13,7 @@ function(rotorbeam_test name)
   endif()
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;INCLUDES;DEFINITIONS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${T_INCLUDES})
   target_compile_definitions(${name} PRIVATE ${T_DEFINITIONS})
