@@ -78,12 +78,13 @@ build_tool() {
 }
 
 # The executable, and meanwhile what draws the picture (apt's lock is free again: the build's
-# own packages are in). Its output goes to a log, shown if it fails; apt is always waited
-# for, never interrupted.
+# own packages are in). apt runs at a lower priority: the compiler keeps both cores and apt's
+# byte-compiling takes what the build leaves idle. Its output goes to a log, shown if it
+# fails; apt is always waited for, never interrupted.
 build_demo() {
   mkdir -p "$BUILD"
   local log=$BUILD/install-picture-packages.log status=0
-  install_missing "${picture_packages[@]}" </dev/null >"$log" 2>&1 &
+  (renice -n 15 -p $BASHPID >/dev/null; install_missing "${picture_packages[@]}") </dev/null >"$log" 2>&1 &
   local apt=$!
   build_tool || status=$?
   if ! wait "$apt"; then
