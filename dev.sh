@@ -21,14 +21,14 @@ JOBS=${JOBS:-$(nproc)}
 
 # What the tool needs to build, what draws its pictures (Python with matplotlib: installing it
 # takes about a minute, most of it byte-compiling Python modules, so `demo` installs it while
-# the build runs), and what the tests need besides. Both LAPACK implementations a Debian
-# machine may select are installed for the tests (the reference LAPACK and OpenBLAS), so
-# that the banded LU's tests run under each.
+# the build runs), and what the tests need besides. The tool loads LAPACK at run time
+# (liblapack3, the reference LAPACK, or the implementation Debian's alternatives select);
+# OpenBLAS is installed beside it for the tests, so that the banded LU's tests run under each.
 build_packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
-                libcli11-dev libfmt-dev libspectra-dev libssl-dev liblapacke-dev ninja-build)
+                libcli11-dev libfmt-dev libspectra-dev libssl-dev liblapack3 ninja-build)
 picture_packages=(python3 python3-matplotlib python3-numpy)
 test_packages=(libgtest-dev libgmock-dev libbenchmark-dev python3-dev pybind11-dev python3-pytest
-               clang libclang-rt-14-dev lld liblapack3 libopenblas0-pthread)
+               clang libclang-rt-14-dev lld libopenblas0-pthread)
 
 install_missing() {
   local missing=()

@@ -1,15 +1,8 @@
 add_library(rotorbeam_analysis blade_assembly.cc modes.cc modal_model.cc blade_system.cc blade_energy.cc bordered_band_lu.cc campbell.cc equilibrium.cc
   equilibrium_summary.cc simulation.cc sweep.cc mode_tracking.cc numerical_health.cc)
 target_include_directories(rotorbeam_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
-# LAPACK's banded LU (dgbtrf, dgbtrs) through its C interface, LAPACKE (Debian liblapacke-dev).
-# Linked by the generic name liblapack.so.3, so that the implementation is the one Debian's
-# alternatives select at run time (the reference LAPACK, OpenBLAS, BLIS...), not the one
-# found first at build time.
-find_library(LAPACKE_LIBRARY lapacke REQUIRED)
-set(BLA_VENDOR Generic)
-find_package(LAPACK REQUIRED)
-target_link_libraries(rotorbeam_analysis PUBLIC rotorbeam_mbs PRIVATE fmt::fmt Spectra::Spectra
-                      ${LAPACKE_LIBRARY} LAPACK::LAPACK)
+# LAPACK's banded LU comes from math/lapack, loaded at run time (nothing to link).
+target_link_libraries(rotorbeam_analysis PUBLIC rotorbeam_mbs PRIVATE fmt::fmt Spectra::Spectra)
 rotorbeam_warnings(rotorbeam_analysis)
 # GCC 12 reports a false -Wuse-after-free inside Spectra's UpperHessenbergEigen (inlined
 # Eigen temporaries); the code is correct and the warning is only silenced for this file.
@@ -22,7 +15,7 @@ rotorbeam_test(analysis_test SOURCES test/blade_system_test.cc test/multibody_te
                LIBS rotorbeam_analysis INCLUDES ${PROJECT_SOURCE_DIR}/validation)
 
 # Numerical health checks; they read the example cases, so they link the case reader.
-rotorbeam_test(health_test SOURCES test/numerical_health_test.cc LIBS rotorbeam_io
+rotorbeam_test(health_test SOURCES test/numerical_health_test.cc LIBS rotorbeam_io rotorbeam_analysis
                INCLUDES ${PROJECT_SOURCE_DIR}/validation)
 
 # The banded LU's tests once more under each LAPACK implementation this machine has (Debian's

@@ -1,7 +1,8 @@
 #include "rotorbeam/analysis/bordered_band_lu.h"
 
 #include <algorithm>
-#include <lapacke.h>
+
+#include "rotorbeam/math/lapack.h"
 
 namespace rotorbeam {
 
@@ -76,15 +77,12 @@ bool BorderedBandLU::FactorizeBanded(const Eigen::SparseMatrix<double>& P, int b
       else E(r - nb_, c - nb_) = it.value();
     }
   }
-  // LAPACKE's _work entry points: without the others' NaN scan of the whole band.
   pivots_.assign(nb_, 0);
-  if (nb_ > 0 && LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, nb_, nb_, kl_, ku_, band_.data(), ld,
-                                     pivots_.data()) != 0)
-    return false;
+  if (nb_ > 0 && BandLuFactor(nb_, kl_, ku_, band_.data(), ld, pivots_.data()) != 0) return false;
   if (border == 0) return true;
   A_inv_B_ = B;
-  if (nb_ > 0 && LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', nb_, kl_, ku_, border, band_.data(),
-                                     ld, pivots_.data(), A_inv_B_.data(), nb_) != 0)
+  if (nb_ > 0 && BandLuSolve(nb_, kl_, ku_, border, band_.data(), ld, pivots_.data(),
+                             A_inv_B_.data(), nb_) != 0)
     return false;
   S_.compute(E - C_ * A_inv_B_);
   return S_.isInvertible();

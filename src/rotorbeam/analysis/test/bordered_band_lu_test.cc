@@ -110,9 +110,13 @@ TEST(BorderedBandLU, AnEliminationThatRefinementCannotRecoverFallsBackToTheGener
 
 // The LAPACK the test runs with is the one the environment names (CTest's lapack_* tests put
 // each implementation first on the library path; outside them there is nothing to check).
+// It is loaded on the first factorization.
 TEST(BorderedBandLU, LapackIsTheOneNamed) {
   const char* expected = std::getenv("ROTORBEAM_EXPECT_LAPACK");
   if (expected == nullptr) GTEST_SKIP() << "ROTORBEAM_EXPECT_LAPACK is not set";
+  BorderedBandLU lu;
+  ASSERT_TRUE(lu.Factorize(RandomBordered(20, 2, 2, 1, 5), 1));
+  ASSERT_TRUE(lu.banded());
   std::string loaded;
   dl_iterate_phdr(
       [](dl_phdr_info* info, size_t, void* out) {
