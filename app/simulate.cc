@@ -15,7 +15,7 @@
 #include "rotorbeam/analysis/modal_model.h"
 #include "rotorbeam/analysis/simulation.h"
 #include "rotorbeam/io/atomic_file.h"
-#include "rotorbeam/io/time_series.h"
+#include "rotorbeam/report/time_series.h"
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/model.h"
 

@@ -12,7 +12,7 @@
 #include "plotting.h"
 #include "rotorbeam/analysis/sweep.h"
 #include "rotorbeam/io/atomic_file.h"
-#include "rotorbeam/io/result_json.h"
+#include "rotorbeam/report/result_json.h"
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/model.h"
 #include "value_range.h"

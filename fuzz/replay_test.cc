@@ -15,14 +15,10 @@
 
 #include "read_and_build.h"
 #include "rotorbeam/mbs/input_error.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam {
 namespace {
-
-std::filesystem::path SourceDir() {
-  const char* dir = std::getenv("ROTORBEAM_SOURCE_DIR");
-  return dir == nullptr ? std::filesystem::path() : std::filesystem::path(dir);
-}
 
 std::string ReadBytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -34,7 +30,8 @@ std::string ReadBytes(const std::filesystem::path& path) {
 /// Replays every file of `folder` (relative to the source tree); returns how many.
 int Replay(const std::string& folder) {
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(SourceDir() / folder)) {
+  const std::filesystem::path dir = std::filesystem::path(testing::SourceDir()) / folder;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
     const std::string name = folder + "/" + entry.path().filename().string();
     ++count;
@@ -54,7 +51,6 @@ int Replay(const std::string& folder) {
 class CorpusReplay : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CorpusReplay, EveryFileIsACaseOrAnInputError) {
-  if (SourceDir().empty()) GTEST_SKIP() << "ROTORBEAM_SOURCE_DIR is not set";
   EXPECT_GT(Replay(GetParam()), 0) << GetParam() << " is empty";
 }
 

@@ -18,7 +18,7 @@ set(ROTORBEAM_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "interpreter of the Py
 # The extension is a shared object, so the static library modules it links must be
 # position-independent code.
 set_target_properties(rotorbeam_math rotorbeam_section rotorbeam_beam rotorbeam_ffr rotorbeam_mbs
-                      rotorbeam_analysis rotorbeam_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      rotorbeam_analysis rotorbeam_io rotorbeam_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # One translation unit per analysis: with pybind11's Eigen and STL casters each takes about a
 # minute to compile, so that the cores compile them side by side (also in a unity build).
@@ -27,7 +27,7 @@ pybind11_add_module(rotorbeam_python_core MODULE NO_EXTRAS
   bindings/modes_bindings.cc bindings/campbell_bindings.cc bindings/simulation_bindings.cc
   bindings/sweep_bindings.cc
   bindings/errors.cc bindings/json_to_python.cc)
-target_link_libraries(rotorbeam_python_core PRIVATE rotorbeam_io)
+target_link_libraries(rotorbeam_python_core PRIVATE rotorbeam_report)
 rotorbeam_warnings(rotorbeam_python_core)
 set(ROTORBEAM_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotorbeam)
 set_target_properties(rotorbeam_python_core PROPERTIES

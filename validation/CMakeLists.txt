@@ -10,7 +10,7 @@ if(ROTORBEAM_TESTS)
     SOURCES propeller_moment_test.cc cantilever_test.cc campbell_test.cc bent_axis_test.cc
             articulated_blade_test.cc simulation_test.cc structural_damping_test.cc
             equilibrium_test.cc
-    LIBS rotorbeam_reference rotorbeam_analysis rotorbeam_io)
+    LIBS rotorbeam_reference rotorbeam_report)
 
   # The UH-60A case against the fan plot, its mesh convergence and surrogate sensitivity.
   rotorbeam_test(uh60a_test SOURCES uh60a_test.cc
@@ -26,6 +26,8 @@ if(ROTORBEAM_TESTS)
   target_include_directories(verification_report PRIVATE ${PROJECT_SOURCE_DIR}/validation)
   target_link_libraries(verification_report PRIVATE rotorbeam_reference rotorbeam_analysis
                         rotorbeam_io fmt::fmt)
+  target_compile_definitions(verification_report PRIVATE
+                             ROTORBEAM_BUILT_FROM="${PROJECT_SOURCE_DIR}")
   rotorbeam_warnings(verification_report)
   add_test(NAME verification_table
            COMMAND verification_report --check ${PROJECT_SOURCE_DIR}/docs/verification.md)

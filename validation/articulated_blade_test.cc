@@ -18,7 +18,7 @@
 
 #include "rotorbeam/analysis/equilibrium.h"
 #include "rotorbeam/analysis/modes.h"
-#include "rotorbeam/io/result_tables.h"
+#include "rotorbeam/report/result_tables.h"
 #include "support/test_cases.h"
 
 namespace rotorbeam {

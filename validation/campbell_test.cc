@@ -10,8 +10,9 @@
 #include "reference/rotating_cantilever.h"
 #include "rotorbeam/analysis/campbell.h"
 #include "rotorbeam/io/case_reader.h"
-#include "rotorbeam/io/result_json.h"
+#include "rotorbeam/report/result_json.h"
 #include "support/test_cases.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam {
 namespace {
@@ -181,8 +182,7 @@ TEST(Campbell, HingeModesCountAsTheFirstOfTheirType) {
 
 // The paper's case from 0 to 100 rad/s: T1 from 9.10 Hz to 18.2 Hz.
 TEST(Campbell, PaperTorsionBranchRisesFrom9p10To18p2Hz) {
-  const Case c = ReadCaseFile(std::string(std::getenv("ROTORBEAM_SOURCE_DIR")) +
-                              "/cases/propeller_moment.yaml");
+  const Case c = ReadCaseFile(testing::SourcePath("cases/propeller_moment.yaml"));
   const CampbellResult r = SolveCampbell(BuildModel(c), Speeds(100.0, 11), 2);
   ASSERT_TRUE(r.ok) << r.message;
   const CampbellBranch* t = Find(r, "T1");

@@ -19,15 +19,14 @@
 #include "rotorbeam/io/case_reader.h"
 #include "support/sanitized.h"
 #include "support/test_cases.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam {
 namespace {
 
 constexpr double kG = 9.81;
 
-std::string Source(const std::string& path) {
-  return std::string(std::getenv("ROTORBEAM_SOURCE_DIR")) + "/" + path;
-}
+std::string Source(const std::string& path) { return testing::SourcePath(path); }
 
 // A uniform 5 m blade (10 kg/m) on a free flap hinge at 0.3 m, gravity along -z.
 testing::UniformBeam HangingBlade() {

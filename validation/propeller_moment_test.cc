@@ -12,6 +12,7 @@
 #include "rotorbeam/analysis/modes.h"
 #include "rotorbeam/io/case_reader.h"
 #include "rotorbeam/mbs/model.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam {
 namespace {
@@ -19,8 +20,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 
 Case PaperCase(ShapeFunctions sf, double pre_pitch_deg = 1.0) {
-  Case c = ReadCaseFile(std::string(std::getenv("ROTORBEAM_SOURCE_DIR")) +
-                        "/cases/propeller_moment.yaml");
+  Case c = ReadCaseFile(testing::SourcePath("cases/propeller_moment.yaml"));
   c.model.shape_functions = sf;
   c.root.front().angle_deg = pre_pitch_deg;
   return c;

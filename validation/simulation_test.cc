@@ -14,14 +14,12 @@
 #include "rotorbeam/io/case_reader.h"
 #include "support/sanitized.h"
 #include "support/test_cases.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam {
 namespace {
 
-std::string SourceDir() {
-  const char* dir = std::getenv("ROTORBEAM_SOURCE_DIR");
-  return dir ? dir : ".";
-}
+using testing::SourceDir;
 
 struct Record {
   std::vector<double> t;

@@ -23,6 +23,7 @@
 #include "rotorbeam/analysis/modes.h"
 #include "rotorbeam/io/case_reader.h"
 #include "rotorbeam/mbs/model.h"
+#include "support/source_dir.h"
 #include "support/test_cases.h"
 #include "support/uh60a.h"
 
@@ -255,8 +256,7 @@ std::string Table(const std::vector<Row>& rows) {
 
 int main(int argc, char** argv) {
   using namespace rotorbeam;
-  const char* src_env = std::getenv("ROTORBEAM_SOURCE_DIR");
-  const std::string src = src_env ? src_env : ".";
+  const std::string src = testing::SourceDir();
   std::vector<Row> rows;
   PropellerMoment(src, &rows);
   Cantilever(&rows);

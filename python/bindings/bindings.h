@@ -1,7 +1,7 @@
 #pragma once
 // The pybind11 module rotorbeam._core: thin bindings of the library,
 // one registration function per part. No analysis logic here: every result comes from the
-// library's functions, every JSON from io/result_json.h and io/time_series.h.
+// library's functions, every JSON from report/result_json.h and report/time_series.h.
 
 #include <memory>
 #include <nlohmann/json.hpp>

@@ -7,7 +7,7 @@
 #include "analysis_common.h"
 #include "rotorbeam/analysis/campbell.h"
 #include "rotorbeam/io/provenance.h"
-#include "rotorbeam/io/result_json.h"
+#include "rotorbeam/report/result_json.h"
 
 namespace rotorbeam::python {
 namespace {

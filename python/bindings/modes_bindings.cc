@@ -8,8 +8,8 @@
 
 #include "analysis_common.h"
 #include "rotorbeam/io/provenance.h"
-#include "rotorbeam/io/result_json.h"
-#include "rotorbeam/io/result_tables.h"
+#include "rotorbeam/report/result_json.h"
+#include "rotorbeam/report/result_tables.h"
 
 namespace rotorbeam::python {
 namespace {

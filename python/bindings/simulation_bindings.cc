@@ -9,7 +9,7 @@
 #include "rotorbeam/analysis/modal_model.h"
 #include "rotorbeam/analysis/simulation.h"
 #include "rotorbeam/io/provenance.h"
-#include "rotorbeam/io/time_series.h"
+#include "rotorbeam/report/time_series.h"
 #include "rotorbeam/mbs/input_error.h"
 
 namespace rotorbeam::python {

@@ -13,15 +13,12 @@
 #include "rotorbeam/analysis/modes.h"
 #include "rotorbeam/io/case_reader.h"
 #include "rotorbeam/mbs/model.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam::testing {
 
 constexpr double kUh60aOmega = 27.0;  ///< nominal speed [rad/s], the fan plot's 100%
 
-inline std::string SourceDir() {
-  const char* dir = std::getenv("ROTORBEAM_SOURCE_DIR");
-  return dir ? dir : ".";
-}
 
 inline Case Uh60aCase() { return ReadCaseFile(SourceDir() + "/cases/uh60a.yaml"); }
 

@@ -1,4 +1,4 @@
-#include "rotorbeam/io/result_json.h"
+#include "rotorbeam/report/result_json.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "rotorbeam/io/result_tables.h"
+#include "rotorbeam/report/result_tables.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "rotorbeam/io/time_series.h"
+#include "rotorbeam/report/time_series.h"
 
 #include <algorithm>
 #include <fmt/format.h>

@@ -15,6 +15,7 @@
 #include "rotorbeam/analysis/numerical_health.h"
 #include "rotorbeam/io/case_reader.h"
 #include "support/test_cases.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam {
 namespace {
@@ -179,8 +180,7 @@ TEST(NumericalHealth, ABadlyConditionedMassMatrixWarns) {
 }
 
 TEST(NumericalHealth, TheExampleCasesAreHealthy) {
-  const std::filesystem::path cases =
-      std::filesystem::path(std::getenv("ROTORBEAM_SOURCE_DIR")) / "cases";
+  const std::filesystem::path cases = testing::SourcePath("cases");
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(cases)) {
     if (entry.path().extension() != ".yaml") continue;

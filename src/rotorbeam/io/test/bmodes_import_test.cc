@@ -27,16 +27,14 @@
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/model.h"
 #include "rotorbeam/section/section_table.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam {
 namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-std::string TestDir() {
-  const char* root = std::getenv("ROTORBEAM_SOURCE_DIR");
-  return std::string(root ? root : ".") + "/src/rotorbeam/io/test/";
-}
+std::string TestDir() { return testing::SourcePath("src/rotorbeam/io/test/"); }
 
 std::string Slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

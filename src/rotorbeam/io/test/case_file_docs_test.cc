@@ -14,17 +14,13 @@
 
 #include "rotorbeam/io/case_reader.h"
 #include "rotorbeam/io/section_csv.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam {
 namespace {
 
 std::string ReadCaseFileDocs() {
-  const char* source_dir = std::getenv("ROTORBEAM_SOURCE_DIR");
-  if (source_dir == nullptr) {
-    ADD_FAILURE() << "ROTORBEAM_SOURCE_DIR is not set (CTest sets it to the source tree)";
-    return {};
-  }
-  const std::string path = std::string(source_dir) + "/docs/case-file.md";
+  const std::string path = testing::SourcePath("docs/case-file.md");
   std::ifstream in(path);
   if (!in) {
     ADD_FAILURE() << "cannot read " << path;

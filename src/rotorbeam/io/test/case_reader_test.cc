@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rotorbeam/mbs/input_error.h"
+#include "support/source_dir.h"
 
 namespace rotorbeam {
 namespace {
@@ -646,9 +647,7 @@ TEST(CaseReader, FileErrorsAndFileSource) {
 // validation/bad_input/: every file listed in expectations.txt is refused with a message that
 // contains its expected text, and every file in the folder is listed.
 TEST(CaseReader, BadInputFolderMatchesItsExpectations) {
-  const char* source_dir = std::getenv("ROTORBEAM_SOURCE_DIR");
-  if (source_dir == nullptr) GTEST_SKIP() << "ROTORBEAM_SOURCE_DIR is not set";
-  const std::filesystem::path dir = std::filesystem::path(source_dir) / "validation/bad_input";
+  const std::filesystem::path dir = testing::SourcePath("validation/bad_input");
   std::ifstream list(dir / "expectations.txt");
   ASSERT_TRUE(list) << "cannot open " << (dir / "expectations.txt");
   std::set<std::string> listed;
