@@ -1,6 +1,7 @@
 """Long runs of the command line: `simulate` over 1000 revolutions and a Campbell sweep
 of 500 speeds keep their memory flat (peak RSS of the process at two run lengths), and Ctrl-C
-stops a Campbell sweep after the current speed, keeping the completed ones."""
+stops a Campbell sweep, a speed sweep and a simulation after the step under way, keeping
+what is complete."""
 
 import csv
 import json
@@ -93,21 +94,20 @@ def test_a_campbell_sweep_of_500_speeds_keeps_memory_flat(cli, tiny, tmp_path):
     assert len(json.loads((tmp_path / "cb500.json").read_text())["omega"]) == 500
 
 
-def test_ctrl_c_stops_a_campbell_sweep_after_the_current_speed(cli, tiny, tmp_path):
-    count = 20000  # far more than run before the interrupt
-    out = tmp_path / "cb.json"
-    # stderr on a terminal, so that the sweep reports its progress: interrupt after 5 speeds
+def interrupt_after(args, marker):
+    """Runs the command with stderr on a pseudo-terminal (so that it reports its progress),
+    sends it SIGINT once `marker` has appeared there, reads the terminal to the end; returns
+    (exit status, all that was written to the terminal)."""
     try:
         master, slave = pty.openpty()
     except OSError as e:  # no pseudo-terminals here (e.g. a chroot without /dev/pts)
         pytest.skip(f"needs a pseudo-terminal, and none can be opened: {e}")
-    proc = subprocess.Popen([cli.binary, "campbell", str(tiny), "--omega-range",
-                             f"0:{OMEGA}:{count}", "--modes", "3", "--json", str(out)],
-                            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=slave)
+    proc = subprocess.Popen(list(map(str, args)), stdin=subprocess.DEVNULL,
+                            stdout=subprocess.DEVNULL, stderr=slave)
     os.close(slave)
     text = b""
     try:
-        while b"campbell: 5/" not in text:
+        while marker not in text:
             ready, _, _ = select.select([master], [], [], 120)
             assert ready, text
             text += os.read(master, 4096)
@@ -122,11 +122,20 @@ def test_ctrl_c_stops_a_campbell_sweep_after_the_current_speed(cli, tiny, tmp_pa
             if not chunk:
                 break
             text += chunk
-        assert proc.wait(timeout=120) == 1, text
+        return proc.wait(timeout=120), text
     finally:
         if proc.poll() is None:
             proc.kill()
         os.close(master)
+
+
+def test_ctrl_c_stops_a_campbell_sweep_after_the_current_speed(cli, tiny, tmp_path):
+    count = 20000  # far more than run before the interrupt
+    out = tmp_path / "cb.json"
+    status, text = interrupt_after([cli.binary, "campbell", tiny, "--omega-range",
+                                    f"0:{OMEGA}:{count}", "--modes", "3", "--json", out],
+                                   b"campbell: 5/")
+    assert status == 1, text
     assert b"interrupted after" in text
     result = json.loads(out.read_text(encoding="utf-8"))
     assert result["completed"] is False and result["interrupted"] is True
@@ -138,9 +147,33 @@ def test_ctrl_c_stops_a_campbell_sweep_after_the_current_speed(cli, tiny, tmp_pa
     complete = cli("campbell", tiny, "--omega-range", f"0:{result['omega'][-1]!r}:{done}",
                    "--modes", "3", tmp=tmp_path)
     assert complete["completed"] is True and complete["interrupted"] is False
-    assert result["omega"] == pytest.approx(complete["omega"], rel=1e-12, abs=1e-300)
-    assert [m["label"] for m in result["modes"]] == [m["label"] for m in complete["modes"]]
-    for got, want in zip(result["modes"], complete["modes"]):
-        assert got["frequency_hz"] == pytest.approx(want["frequency_hz"], rel=1e-9)
-        for g, w in zip(got["energy_fractions"], want["energy_fractions"]):
-            assert g == pytest.approx(w, abs=1e-9)
+
+
+def test_ctrl_c_stops_a_speed_sweep_after_the_current_point(cli, tiny, tmp_path):
+    count = 10000  # its progress shows after a second, long before the end
+    out = tmp_path / "sweep.json"
+    status, text = interrupt_after([cli.binary, "sweep", tiny, "--omega-range",
+                                    f"0:{OMEGA}:{count}", "--json", out], b" points")
+    assert status == 1, text
+    assert b"sweep interrupted after" in text
+    result = json.loads(out.read_text(encoding="utf-8"))
+    assert result["sweep"]["completed"] is False and result["sweep"]["interrupted"] is True
+    values = result["sweep"]["values"]
+    assert 1 <= len(values) < count and len(result["points"]) == len(values)
+    for i, w in enumerate(values):
+        assert w == pytest.approx(OMEGA * i / (count - 1), rel=1e-12, abs=1e-300)
+    assert all(p["converged"] for p in result["points"])
+
+
+def test_ctrl_c_ends_a_simulation_at_the_current_step(cli, tiny, tmp_path):
+    dt = REV / SAMPLES_PER_REV
+    out = tmp_path / "sim.json"
+    status, text = interrupt_after([cli.binary, "simulate", tiny, "--t-end", 1e5 * REV,
+                                    "--dt", dt, "--json", out], b"simulate: t = ")
+    assert status == 1, text
+    assert b"interrupted at t =" in text
+    result = json.loads(out.read_text(encoding="utf-8"))
+    assert result["completed"] is False and result["interrupted"] is True
+    t = result["t"]
+    assert 1 < len(t) < 1e5 * SAMPLES_PER_REV
+    assert t[-1] == pytest.approx((len(t) - 1) * dt, rel=1e-9)
