@@ -25,7 +25,7 @@ JOBS=${JOBS:-$(nproc)}
 # (liblapack3, the reference LAPACK, or the implementation Debian's alternatives select);
 # OpenBLAS is installed beside it for the tests, so that the banded LU's tests run under each.
 build_packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
-                libcli11-dev libfmt-dev libspectra-dev libssl-dev liblapack3 ninja-build)
+                libcli11-dev libfmt-dev libspectra-dev nettle-dev liblapack3 ninja-build)
 picture_packages=(python3 python3-matplotlib python3-numpy)
 test_packages=(libgtest-dev libgmock-dev libbenchmark-dev python3-dev pybind11-dev python3-pytest
                clang libclang-rt-14-dev lld libopenblas0-pthread)

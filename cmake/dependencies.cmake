@@ -5,8 +5,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spectra REQUIRED)
-# SHA-256 of the input files in results (io/provenance.h): libcrypto of Debian's libssl-dev.
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# SHA-256 of the input files in results (io/provenance.h): Nettle (Debian's nettle-dev), a
+# small library that needs no initialisation (OpenSSL's libcrypto took 1.5 ms to load and
+# initialise, a fifth of `rotorbeam check`).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(nettle REQUIRED IMPORTED_TARGET nettle)
 if(ROTORBEAM_TESTS)
   find_package(GTest REQUIRED)
 endif()

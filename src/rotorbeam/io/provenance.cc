@@ -1,23 +1,23 @@
 #include "rotorbeam/io/provenance.h"
 
 #include <array>
-#include <openssl/evp.h>
-#include <stdexcept>
+#include <cstdint>
+#include <nettle/sha2.h>
 
 namespace rotorbeam {
 
 const char* ProgramVersion() { return ROTORBEAM_VERSION; }
 
 std::string Sha256Hex(std::string_view bytes) {
-  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
-  unsigned int size = 0;
-  if (EVP_Digest(bytes.data(), bytes.size(), digest.data(), &size, EVP_sha256(), nullptr) != 1) {
-    throw std::runtime_error("SHA-256 failed (OpenSSL EVP_Digest)");
-  }
+  sha256_ctx ctx;
+  sha256_init(&ctx);
+  sha256_update(&ctx, bytes.size(), reinterpret_cast<const std::uint8_t*>(bytes.data()));
+  std::array<std::uint8_t, SHA256_DIGEST_SIZE> digest{};
+  sha256_digest(&ctx, digest.size(), digest.data());
   static constexpr char kHex[] = "0123456789abcdef";
   std::string out;
-  out.reserve(2 * size);
-  for (unsigned int i = 0; i < size; ++i) {
+  out.reserve(2 * digest.size());
+  for (std::size_t i = 0; i < digest.size(); ++i) {
     out += kHex[digest[i] >> 4];
     out += kHex[digest[i] & 0xf];
   }

@@ -15,7 +15,7 @@ namespace rotorbeam {
 /// The program version, CMake's PROJECT_VERSION (e.g. "0.1.0"), as `rotorbeam --version`.
 const char* ProgramVersion();
 
-/// SHA-256 of `bytes` (OpenSSL's libcrypto), 64 lowercase hex digits.
+/// SHA-256 of `bytes` (Nettle's), 64 lowercase hex digits.
 std::string Sha256Hex(std::string_view bytes);
 
 /// {"program": "rotorbeam", "version": ProgramVersion(), "inputs": [{"file", "sha256"}, ...]}
