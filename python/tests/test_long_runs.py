@@ -110,7 +110,10 @@ def interrupt_after(args, marker):
         while marker not in text:
             ready, _, _ = select.select([master], [], [], 120)
             assert ready, text
-            text += os.read(master, 4096)
+            try:
+                text += os.read(master, 4096)
+            except OSError:  # EIO: it closed the terminal, so it ended before the marker
+                pytest.fail(f"ended before it wrote {marker!r}: {text!r}")
         proc.send_signal(signal.SIGINT)
         while True:  # read to the end, so that its writes to the terminal never block
             ready, _, _ = select.select([master], [], [], 120)
@@ -149,11 +152,17 @@ def test_ctrl_c_stops_a_campbell_sweep_after_the_current_speed(cli, tiny, tmp_pa
     assert complete["completed"] is True and complete["interrupted"] is False
 
 
-def test_ctrl_c_stops_a_speed_sweep_after_the_current_point(cli, tiny, tmp_path):
-    count = 10000  # its progress shows after a second, long before the end
+def test_ctrl_c_stops_a_speed_sweep_after_the_current_point(cli, tmp_path):
+    # The sweep shows its progress after a second: on 40 elements with 3 modes a point takes
+    # about 10 ms, so that the 10000 points last far longer (on 2 elements without modes the
+    # whole sweep ended in 0.8 s, before any progress).
+    count = 10000
+    case = tmp_path / "forty.yaml"
+    case.write_text(TINY.replace("elements: 2", "elements: 40"), encoding="utf-8")
     out = tmp_path / "sweep.json"
-    status, text = interrupt_after([cli.binary, "sweep", tiny, "--omega-range",
-                                    f"0:{OMEGA}:{count}", "--json", out], b" points")
+    status, text = interrupt_after([cli.binary, "sweep", case, "--omega-range",
+                                    f"0:{OMEGA}:{count}", "--modes", "3", "--json", out],
+                                   b" points")
     assert status == 1, text
     assert b"sweep interrupted after" in text
     result = json.loads(out.read_text(encoding="utf-8"))
