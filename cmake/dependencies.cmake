@@ -6,8 +6,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spectra REQUIRED)
 # SHA-256 of the input files in results (io/provenance.h): Nettle (Debian's nettle-dev), a
-# small library that needs no initialisation (OpenSSL's libcrypto took 1.5 ms to load and
-# initialise, a fifth of `rotorbeam check`).
+# small library that needs no initialisation (OpenSSL's libcrypto takes 1.5 ms to load and
+# to set up its providers on the first digest, a fifth of `rotorbeam check`).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(nettle REQUIRED IMPORTED_TARGET nettle)
 if(ROTORBEAM_TESTS)

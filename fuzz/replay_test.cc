@@ -30,8 +30,7 @@ std::string ReadBytes(const std::filesystem::path& path) {
 /// Replays every file of `folder` (relative to the source tree); returns how many.
 int Replay(const std::string& folder) {
   int count = 0;
-  const std::filesystem::path dir = std::filesystem::path(testing::SourceDir()) / folder;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+  for (const auto& entry : std::filesystem::directory_iterator(testing::SourcePath(folder))) {
     if (!entry.is_regular_file()) continue;
     const std::string name = folder + "/" + entry.path().filename().string();
     ++count;

@@ -18,7 +18,8 @@ set(ROTORBEAM_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "interpreter of the Py
 # The extension is a shared object, so the static library modules it links must be
 # position-independent code.
 set_target_properties(rotorbeam_math rotorbeam_section rotorbeam_beam rotorbeam_ffr rotorbeam_mbs
-                      rotorbeam_analysis rotorbeam_io rotorbeam_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      rotorbeam_io rotorbeam_analysis rotorbeam_report
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # One translation unit per analysis: with pybind11's Eigen and STL casters each takes about a
 # minute to compile, so that the cores compile them side by side (also in a unity build).

@@ -62,6 +62,16 @@ inline std::vector<double> SpeedRange(double start, double stop, long count) {
   return omega;
 }
 
+// The argument omega_range = (start, stop, count): its count checked to be an integer before
+// the cast, then SpeedRange.
+inline std::vector<double> OmegaRange(const std::vector<double>& range) {
+  const double count = range.size() == 3 ? range[2] : 0.5;
+  if (!(count >= 0 && count <= 1e9) || count != std::floor(count)) {
+    BadArgument("omega_range", "expected (start, stop, count), count an integer");
+  }
+  return SpeedRange(range[0], range[1], static_cast<long>(count));
+}
+
 inline py::dict Fractions(const EnergyFractions& e) {
   return py::dict(py::arg("flap") = e.flap, py::arg("lag") = e.lag,
                   py::arg("torsion") = e.torsion, py::arg("axial") = e.axial);

@@ -35,11 +35,7 @@ CampbellOut RunCampbell(const Case& in, const std::optional<std::vector<double>>
       }
     }
   } else if (range) {
-    const double count = range->size() == 3 ? (*range)[2] : 0.5;
-    if (!(count >= 0 && count <= 1e9) || count != std::floor(count)) {  // before the cast
-      BadArgument("omega_range", "expected (start, stop, count), count an integer");
-    }
-    w = SpeedRange((*range)[0], (*range)[1], static_cast<long>(count));
+    w = OmegaRange(*range);
   } else {
     w = SpeedRange(0, c.rotor.omega, 11);  // the CLI's default 0:omega:11
   }

@@ -52,14 +52,7 @@ SweepOut RunSweep(const Case& in, const std::optional<std::vector<double>>& pitc
   } else if (speeds) {
     request.values = Values("speeds", *speeds, 0, 1e6);
   } else {
-    const double count = omega_range->size() == 3 ? (*omega_range)[2] : 0.5;
-    if (!(count >= 0 && count <= 1e9) || count != std::floor(count)) {  // before the cast
-      BadArgument("omega_range", "expected (start, stop, count), count an integer");
-    }
-    request.values = Values("omega_range",
-                            SpeedRange((*omega_range)[0], (*omega_range)[1],
-                                       static_cast<long>(count)),
-                            0, 1e6);
+    request.values = Values("omega_range", OmegaRange(*omega_range), 0, 1e6);
   }
   SweepResult result;
   bool interrupted_by_python = false;

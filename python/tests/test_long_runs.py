@@ -132,6 +132,12 @@ def interrupt_after(args, marker):
         os.close(master)
 
 
+def assert_leading_speeds(values, count):
+    """values are the first len(values) of `count` speeds evenly from 0 to OMEGA."""
+    for i, w in enumerate(values):
+        assert w == pytest.approx(OMEGA * i / (count - 1), rel=1e-12, abs=1e-300)
+
+
 def test_ctrl_c_stops_a_campbell_sweep_after_the_current_speed(cli, tiny, tmp_path):
     count = 20000  # far more than run before the interrupt
     out = tmp_path / "cb.json"
@@ -144,8 +150,7 @@ def test_ctrl_c_stops_a_campbell_sweep_after_the_current_speed(cli, tiny, tmp_pa
     assert result["completed"] is False and result["interrupted"] is True
     done = len(result["omega"])
     assert 5 <= done < count
-    for i, w in enumerate(result["omega"]):
-        assert w == pytest.approx(OMEGA * i / (count - 1), rel=1e-12, abs=1e-300)
+    assert_leading_speeds(result["omega"], count)
     # The completed speeds are what a complete sweep over them gives (labels at the last).
     complete = cli("campbell", tiny, "--omega-range", f"0:{result['omega'][-1]!r}:{done}",
                    "--modes", "3", tmp=tmp_path)
@@ -154,8 +159,8 @@ def test_ctrl_c_stops_a_campbell_sweep_after_the_current_speed(cli, tiny, tmp_pa
 
 def test_ctrl_c_stops_a_speed_sweep_after_the_current_point(cli, tmp_path):
     # The sweep shows its progress after a second: on 40 elements with 3 modes a point takes
-    # about 10 ms, so that the 10000 points last far longer (on 2 elements without modes the
-    # whole sweep ended in 0.8 s, before any progress).
+    # about 5 ms, so that the 10000 points last far longer (on 2 elements without modes the
+    # whole sweep ends in 0.8 s, before any progress).
     count = 10000
     case = tmp_path / "forty.yaml"
     case.write_text(TINY.replace("elements: 2", "elements: 40"), encoding="utf-8")
@@ -169,8 +174,7 @@ def test_ctrl_c_stops_a_speed_sweep_after_the_current_point(cli, tmp_path):
     assert result["sweep"]["completed"] is False and result["sweep"]["interrupted"] is True
     values = result["sweep"]["values"]
     assert 1 <= len(values) < count and len(result["points"]) == len(values)
-    for i, w in enumerate(values):
-        assert w == pytest.approx(OMEGA * i / (count - 1), rel=1e-12, abs=1e-300)
+    assert_leading_speeds(values, count)
     assert all(p["converged"] for p in result["points"])
 
 

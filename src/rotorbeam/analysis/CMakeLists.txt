@@ -12,11 +12,11 @@ endif()
 
 rotorbeam_test(analysis_test SOURCES test/blade_system_test.cc test/multibody_test.cc
                test/modal_model_test.cc test/bordered_band_lu_test.cc
-               LIBS rotorbeam_analysis INCLUDES ${PROJECT_SOURCE_DIR}/validation)
+               LIBS rotorbeam_analysis)
 
 # Numerical health checks; they read the example cases, so they link the case reader.
-rotorbeam_test(health_test SOURCES test/numerical_health_test.cc LIBS rotorbeam_io rotorbeam_analysis
-               INCLUDES ${PROJECT_SOURCE_DIR}/validation)
+rotorbeam_test(health_test SOURCES test/numerical_health_test.cc
+               LIBS rotorbeam_io rotorbeam_analysis)
 
 # The banded LU's tests once more under each LAPACK implementation this machine has (Debian's
 # alternatives directories, put first on the library path): the results must not depend on

@@ -16,7 +16,7 @@ rotorbeam_test(io_test SOURCES test/case_reader_test.cc test/section_csv_test.cc
 # BModes import: the library against BModes' own results and the published
 # rotating-cantilever table, and the command's exit codes.
 rotorbeam_test(bmodes_import_test SOURCES test/bmodes_import_test.cc
-               LIBS rotorbeam_io rotorbeam_analysis INCLUDES ${PROJECT_SOURCE_DIR}/validation)
+               LIBS rotorbeam_io rotorbeam_analysis)
 if(ROTORBEAM_TESTS)
   add_test(NAME bmodes_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/bmodes_cli_test.sh
                                    $<TARGET_FILE:rotorbeam> ${CMAKE_CURRENT_SOURCE_DIR}/test)
