@@ -101,6 +101,19 @@ struct Jet2 {
   }
   friend Jet2 sin(const Jet2& a) { return Chain(a, std::sin(a.v), std::cos(a.v), -std::sin(a.v)); }
   friend Jet2 cos(const Jet2& a) { return Chain(a, std::cos(a.v), -std::sin(a.v), -std::cos(a.v)); }
+  friend Jet2 atan(const Jet2& a) {
+    const double r = 1 / (1 + a.v * a.v);
+    return Chain(a, std::atan(a.v), r, -2 * a.v * r * r);
+  }
+  // atan2 by atan of the smaller ratio, so that the quotient stays within [-1, 1].
+  friend Jet2 atan2(const Jet2& y, const Jet2& x) {
+    constexpr double kPi = 3.14159265358979323846;
+    if (std::abs(x.v) >= std::abs(y.v)) {
+      const Jet2 a = atan(y / x);
+      return x.v >= 0 ? a : a + (y.v >= 0 ? kPi : -kPi);
+    }
+    return (y.v > 0 ? 0.5 * kPi : -0.5 * kPi) - atan(x / y);
+  }
   friend Jet2 asin(const Jet2& a) {
     const double r = 1 / std::sqrt(1 - a.v * a.v);
     return Chain(a, std::asin(a.v), r, a.v * r * r * r);

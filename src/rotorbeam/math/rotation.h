@@ -106,4 +106,31 @@ Vec3<T> RotationVectorFromMatrix(const Mat3<T>& r) {
   return f * v;
 }
 
+/// Rotation vector of any rotation matrix, its angle t in [0, pi], t = atan2(sin t, cos t)
+/// from the skew part's size and the trace. Up to 90 degrees t / sin(t) times vee(skew part)
+/// (near t = 0 the series of asin(s)/s, as RotationVectorFromMatrix); beyond, where the skew
+/// part shrinks to nothing at 180 degrees, the axis a from the symmetric part,
+/// (R + R^T)/2 - cos(t) I = (1 - cos t) a a^T, its sign that of the skew part.
+template <typename T>
+Vec3<T> RotationVectorOfAnyAngle(const Mat3<T>& r) {
+  using std::atan2;
+  using std::sqrt;
+  const Vec3<T> v(T(0.5) * (r(2, 1) - r(1, 2)), T(0.5) * (r(0, 2) - r(2, 0)),
+                  T(0.5) * (r(1, 0) - r(0, 1)));
+  const T c = T(0.5) * (r(0, 0) + r(1, 1) + r(2, 2) - T(1));
+  const T s2 = v.squaredNorm();
+  if (!(c < 0.0)) {
+    if (s2 < 1e-6) return (T(1) + s2 / T(6) + T(3) * s2 * s2 / T(40)) * v;
+    const T s = sqrt(s2);
+    return atan2(s, c) / s * v;
+  }
+  int k = 0;  // the largest diagonal entry of a a^T, at least 1/3
+  for (int i = 1; i < 3; ++i)
+    if (r(k, k) - r(i, i) < 0.0) k = i;
+  const Mat3<T> aa = (T(0.5) * (r + r.transpose()) - c * Mat3<T>::Identity()) / (T(1) - c);
+  Vec3<T> a = aa.col(k) / sqrt(aa(k, k));
+  if (a.dot(v) < 0.0) a = -a;
+  return atan2(sqrt(s2), c) * a;
+}
+
 }  // namespace rotorbeam

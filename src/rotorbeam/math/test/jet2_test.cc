@@ -16,12 +16,15 @@ using J3 = Jet2<3>;
 template <typename T>
 T Mixed(const Eigen::Matrix<T, 3, 1>& x) {
   using std::asin;
+  using std::atan2;
   using std::cos;
   using std::sin;
   using std::sqrt;
   const T a = sin(x(0) * x(1)) / sqrt(T(1) + x(2) * x(2));
   const T b = asin(T(0.5) * x(0)) - cos(x(1)) * x(2) / (T(2) + x(0));
-  return a + b * b - T(3) / (x(0) + T(4)) + x.squaredNorm() - T(2) * x(1);
+  // atan2 in its branches: |y| > |x|, and x < 0 with |y| <= |x|
+  const T c = atan2(x(1), x(0)) + atan2(x(2) * x(0), x(1) - T(2));
+  return a + b * b + c - T(3) / (x(0) + T(4)) + x.squaredNorm() - T(2) * x(1);
 }
 
 Eigen::Vector3d Gradient(const Eigen::Vector3d& x) {

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace rotorbeam {
 namespace {
 
@@ -32,6 +34,24 @@ TEST(Rotation, RotationVectorInvertsRodrigues) {
     EXPECT_LT((RotationVectorFromMatrix<double>(RotationFromVector<double>(theta)) - theta).norm(),
               1e-13)
         << theta.transpose();
+  }
+}
+
+// Up to 180 degrees; at 180 the vector's sign is a choice, so its rotation is compared.
+TEST(Rotation, RotationVectorOfAnyAngleInvertsRodrigues) {
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+  for (double angle : {0.0, 1e-7, 0.3, 1.5, M_PI / 2, 2.5, 3.1, M_PI - 1e-6}) {
+    const Eigen::Vector3d theta = angle * axis;
+    EXPECT_LT((RotationVectorOfAnyAngle<double>(RotationFromVector<double>(theta)) - theta).norm(),
+              1e-9 * std::max(angle, 1e-7))
+        << angle;
+  }
+  for (const Eigen::Vector3d a : {axis, Eigen::Vector3d(Eigen::Vector3d::UnitX()),
+                                  Eigen::Vector3d(Eigen::Vector3d::UnitZ())}) {
+    const Eigen::Matrix3d R = RotationFromVector<double>(Eigen::Vector3d(M_PI * a));
+    const Eigen::Vector3d theta = RotationVectorOfAnyAngle<double>(R);
+    EXPECT_NEAR(theta.norm(), M_PI, 1e-12);
+    EXPECT_LT((RotationFromVector<double>(theta) - R).norm(), 1e-12);
   }
 }
 
