@@ -98,6 +98,12 @@ int RunCheck(const std::string& path) {
       m.element_count() + 1, m.full_dofs(), m.free_dofs(), c.root.size(), m.hinge_count(),
       m.chain.bodies.size(), m.p_HF(0), m.p_HF(1),
       m.p_HF(2));
+  if (!m.force_elements.empty()) {
+    std::string names;
+    for (const ForceElement& f : m.force_elements) names += (names.empty() ? "" : ", ") + f.name;
+    std::cout << fmt::format("  force elements: {} ({}), each blade its own\n",
+                             m.force_elements.size(), names);
+  }
   return 0;
 }
 

@@ -83,8 +83,27 @@ struct EnergyRun {
 // The record's length in periods of the lowest mode: 1000, under the sanitizers 50 (dev.sh).
 constexpr int kPeriods = testing::kSanitized ? 50 : 1000;
 
-EnergyRun FreeVibration(double omega, double force, bool gravity) {
+// Springs between the hub and the chain's frames, without dampers: a pitch link with a
+// force table (a stiffening spring) from the hub to the frame after the pitch hinge, and a
+// bushing from the hub to the frame after the lag hinge.
+void AddForceElementSprings(Case* c) {
+  c->root[3].name = "cuff";
+  c->root[5].name = "horn";
+  ForceElementSpec link;
+  link.from = {-1, Eigen::Vector3d(0.3, 0.1, -0.2)};
+  link.to = {5, Eigen::Vector3d(0.0, 0.1, 0.0)};
+  link.elastic.table = {{-1e-3, -2.0e3}, {0.0, 0.0}, {1e-3, 3.0e3}, {2e-3, 8.0e3}};
+  ForceElementSpec bushing;
+  bushing.type = ForceElementSpec::Type::bushing;
+  bushing.from = {-1, Eigen::Vector3d(0.25, 0.01, 0.0)};
+  bushing.to = {3, Eigen::Vector3d::Zero()};
+  bushing.stiffness << 1e5, 2e5, 3e5, 2e3, 3e3, 4e3;
+  c->force_elements = {link, bushing};
+}
+
+EnergyRun FreeVibration(double omega, double force, bool gravity, bool force_elements = false) {
   Case c = testing::ArticulatedBladeCase(omega);
+  if (force_elements) AddForceElementSprings(&c);
   if (!gravity) c.rotor.gravity.setZero();
   c.model.structural_damping = {};
   for (RootStep& s : c.root) s.damping = 0.0;
@@ -122,6 +141,14 @@ TEST(Simulation, EnergyIsConservedOverAThousandPeriodsAtRest) {
   // At rest the Jacobi integral is the total energy T + V. What is left is the integrator's
   // and Newton's (tolerance 1e-10 m per step) error: bounded, far below 1e-4.
   const EnergyRun e = FreeVibration(0.0, 1.0, false);
+  EXPECT_GT(e.vibration, 0.0);
+  EXPECT_LT(e.drift, 1e-4 * e.vibration);
+}
+
+TEST(Simulation, EnergyIsConservedWithForceElementSprings) {
+  // The same with a pitch link and a bushing: their potentials are in V, their forces the
+  // gradients of them; the pulse stretches the link into its table's stiffer segments.
+  const EnergyRun e = FreeVibration(0.0, 1.0, false, true);
   EXPECT_GT(e.vibration, 0.0);
   EXPECT_LT(e.drift, 1e-4 * e.vibration);
 }

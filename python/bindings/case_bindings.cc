@@ -97,6 +97,41 @@ py::dict RootStepDict(const RootStep& s) {
       break;
     }
   }
+  if (!s.name.empty()) d["name"] = s.name;
+  return d;
+}
+
+py::dict MarkerDict(const MarkerSpec& m, const std::vector<RootStep>& root) {
+  return py::dict(py::arg("body") = m.root_step < 0 ? std::string("hub") : root[m.root_step].name,
+                  py::arg("point") = List(m.point));
+}
+
+py::dict ForceElementDict(const ForceElementSpec& f, const std::vector<RootStep>& root) {
+  py::dict d;
+  d["name"] = f.name;
+  d["from"] = MarkerDict(f.from, root);
+  d["to"] = MarkerDict(f.to, root);
+  if (f.type == ForceElementSpec::Type::bushing) {
+    d["type"] = "bushing";
+    d["stiffness"] = List(f.stiffness);
+    d["damping"] = List(f.damping6);
+    return d;
+  }
+  d["type"] = "spring_damper";
+  const auto law = [&d](const ForceLawSpec& l, const char* coefficient, const char* table) {
+    if (l.table.empty()) {
+      d[coefficient] = l.coefficient;
+    } else {
+      d[table] = Points(l.table);
+    }
+  };
+  law(f.elastic, "stiffness", "force_table");
+  law(f.damping, "damping", "damping_table");
+  if (f.free_length_reference) {
+    d["free_length"] = "reference";
+  } else {
+    d["free_length"] = f.free_length;
+  }
   return d;
 }
 
@@ -180,6 +215,9 @@ py::dict CaseDict(const Case& c) {
   d["rotor"] = RotorDict(c.rotor);
   d["root"] = root;
   d["blade"] = BladeDict(c.blade);
+  py::list elements;
+  for (const ForceElementSpec& f : c.force_elements) elements.append(ForceElementDict(f, c.root));
+  d["force_elements"] = elements;
   d["model"] = ModelDict(c.model);
   return d;
 }

@@ -77,6 +77,27 @@ void RegisterEquilibrium(py::module_& m) {
                              "theta_flex of the tip [deg]")
       .def_property_readonly("hinges_deg", [](const EquilibriumOut& e) { return e.summary.hinges_deg; },
                              "hinge angles by name, e.g. {'flap_deg': ...}")
+      .def_property_readonly(
+          "force_elements",
+          [](const EquilibriumOut& e) {
+            py::dict out;
+            for (const ForceElementReport& f : e.summary.force_elements) {
+              py::dict d;
+              if (f.type == ForceElementSpec::Type::spring_damper) {
+                d["type"] = "spring_damper";
+                d["elongation"] = f.deflection(0);
+                d["force"] = f.load(0);
+              } else {
+                d["type"] = "bushing";
+                d["deflection"] = Eigen::VectorXd(f.deflection);
+                d["load"] = Eigen::VectorXd(f.load);
+              }
+              out[py::str(f.name)] = d;
+            }
+            return out;
+          },
+          "force elements by name: a spring_damper's elongation [m] and force [N], a bushing's "
+          "deflection [m, rad] and load [N, N m] in the frame of its `from` marker")
       .def_property_readonly("root_force",
                              [](const EquilibriumOut& e) { return Eigen::Vector3d(e.summary.root_loads.force); },
                              "[N], floating frame")

@@ -15,6 +15,7 @@ SOURCE_DIR = pathlib.Path(os.environ.get("ROTORBEAM_SOURCE_DIR",
 CASES = SOURCE_DIR / "cases"
 PROPELLER = CASES / "propeller_moment.yaml"
 TWISTED = CASES / "twisted_blade.yaml"
+PITCH_LINK = CASES / "pitch_link.yaml"
 UH60A = CASES / "uh60a.yaml"
 
 REL_TOL = 1e-9  # the CLI and the bindings run the same code: agreement to round-off

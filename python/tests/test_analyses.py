@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import rotorbeam
-from conftest import PROPELLER, TWISTED, assert_json_close, without_provenance
+from conftest import PITCH_LINK, PROPELLER, TWISTED, assert_json_close, without_provenance
 
 
 @pytest.fixture(scope="module")
@@ -26,6 +26,7 @@ def twisted():
     (PROPELLER, {"shape_functions": "translational"}, ["--shape-functions", "translational"]),
     (PROPELLER, {"omega": 30.0}, ["--omega", "30"]),
     (TWISTED, {"max_iterations": 20}, ["--max-iterations", "20"]),
+    (PITCH_LINK, {}, []),
 ])
 def test_equilibrium_equals_the_cli(path, kwargs, args, cli, tmp_path):
     eq = rotorbeam.equilibrium(rotorbeam.load_case(str(path)), **kwargs)
@@ -40,6 +41,30 @@ def test_equilibrium_equals_the_cli(path, kwargs, args, cli, tmp_path):
     np.testing.assert_array_equal(eq.root_moment, expected["root_loads"]["moment"])
     assert eq.hinges_deg == expected["hinges"]
     assert eq.q.shape == (rotorbeam.build_model(rotorbeam.load_case(str(path))).free_dofs,)
+
+
+def test_force_elements_equal_the_cli(cli, tmp_path):
+    case = rotorbeam.load_case(str(PITCH_LINK))
+    data = case.to_dict()
+    data["force_elements"].append({
+        "name": "bearing", "type": "bushing",
+        "from": {"body": "hub", "point": [0.3, 0, 0]}, "to": {"body": "cuff", "point": [0, 0, 0]},
+        "stiffness": [1e7, 1e7, 1e7, 1e3, 2e4, 2e4]})
+    eq = rotorbeam.equilibrium(rotorbeam.case_from_dict(data))
+    path = tmp_path / "case.yaml"
+    path.write_text(rotorbeam._case_text.to_yaml(data))
+    expected = cli("equilibrium", path, tmp=tmp_path)["force_elements"]
+    assert set(eq.force_elements) == {"pitch_link", "lag_damper", "bearing"}
+    link = eq.force_elements["pitch_link"]
+    assert link == expected["pitch_link"]
+    assert link["type"] == "spring_damper" and link["force"] < 0  # compressed by the blade
+    bearing = eq.force_elements["bearing"]
+    assert bearing["deflection"].shape == (6,) and bearing["load"].shape == (6,)
+    np.testing.assert_array_equal(bearing["deflection"], expected["bearing"]["deflection"])
+    np.testing.assert_array_equal(bearing["load"], expected["bearing"]["load"])
+    # springs: load = stiffness * deflection
+    np.testing.assert_allclose(bearing["load"], np.array([1e7, 1e7, 1e7, 1e3, 2e4, 2e4]) *
+                               bearing["deflection"], rtol=1e-12)
 
 
 def test_equilibrium_reproduces_eq_17(propeller):

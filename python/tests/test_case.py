@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 import rotorbeam
-from conftest import PROPELLER, TWISTED, assert_json_close, sha256_of, without_provenance
+from conftest import (PITCH_LINK, PROPELLER, TWISTED, assert_json_close, sha256_of,
+                      without_provenance)
 
 
 def test_load_case_reads_the_file():
@@ -35,7 +36,7 @@ def test_with_options_overrides_a_copy():
         case.with_options(omega=-1.0)
 
 
-@pytest.mark.parametrize("path", [PROPELLER, TWISTED])
+@pytest.mark.parametrize("path", [PROPELLER, TWISTED, PITCH_LINK])
 def test_to_dict_round_trips(path):
     case = rotorbeam.load_case(str(path))
     data = case.to_dict()
@@ -156,3 +157,12 @@ def test_build_model():
     full = model.expand_to_full(z)
     np.testing.assert_array_equal(full[:6], 0)
     np.testing.assert_array_equal(full[6:], z)
+
+
+def test_force_element_markers_are_checked_with_their_key_path():
+    data = rotorbeam.load_case(str(PITCH_LINK)).to_dict()
+    data["force_elements"][0]["to"]["body"] = "hron"
+    with pytest.raises(rotorbeam.InputError) as info:
+        rotorbeam.case_from_dict(data)
+    assert info.value.key_path == "force_elements[0].to.body"
+    assert "hub, cuff, horn" in str(info.value)

@@ -251,6 +251,15 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
     Dhh(j, j) += h.damping;
   }
 
+  // Force elements between the hub and the chain's frames, on the hinges that move them.
+  for (const ForceElement& f : model.force_elements) {
+    const ForceElementLoads l = EvaluateForceElement(model.chain, f, b, bd, need_k);
+    rh.head(f.hinges) += l.Q;
+    if (!need_k) continue;
+    Khh.topLeftCorner(f.hinges, f.hinges) += l.K;
+    Dhh.topLeftCorner(f.hinges, f.hinges) += l.D;
+  }
+
   Linearization lin;
   lin.root_loads.force = -r.head<3>();
   lin.root_loads.moment = -r.segment<3>(3);

@@ -73,6 +73,9 @@ BladeEnergy CalcBladeEnergy(const Model& model, const Eigen::VectorXd& z, const 
     const ChainHinge& h = model.chain.hinges[j];
     E.springs += 0.5 * h.stiffness * (beta[j] - h.neutral) * (beta[j] - h.neutral);
   }
+  for (const ForceElement& f : model.force_elements) {
+    E.springs += ForceElementEnergy(model.chain, f, beta);
+  }
   return E;
 }
 

@@ -18,7 +18,7 @@ struct BladeEnergy {
   double kinetic_relative = 0;  ///< T2, of the motion relative to the hub frame [J]
   double transport = 0;         ///< T0, of the hub frame's rotation with the blade frozen [J]
   double strain = 0;            ///< elastic strain energy [J]
-  double springs = 0;           ///< hinge springs [J]
+  double springs = 0;           ///< hinge springs and force elements' springs [J]
   double gravity = 0;           ///< -int rho g . r dV (from the hub centre) [J]
 
   double potential() const { return strain + springs + gravity; }

@@ -198,7 +198,8 @@ NewtonOutcome SimplifiedNewton(const Model& model, double omega, const Equilibri
 // residual, the derivative dV/dbeta of the potential energy (strain, springs, gravity,
 // centrifugal: eq. (1) at rest in the rotating frame), is sampled at 5 degree steps over
 // (-180, 180]; the angle is set to the zero where R_j rises through zero (a minimum of V)
-// with the least V (trapezoidal rule), interpolated between the samples. A hinge whose row
+// with the least V (trapezoidal rule; of tied minima, the one nearest zero), interpolated
+// between the samples. A hinge whose row
 // stays at round-off over the turn (a lag hinge at rest under gravity along the shaft) is
 // neutral and keeps its angle. Under the continuation's load factor gravity and omega^2
 // scale together, so the rigid blade's angles are those of every load level.
@@ -220,17 +221,31 @@ Eigen::VectorXd RigidBladeStart(const Model& model, double omega, int blade) {
       scale = std::max(scale, r.norm());
     }
     // A neutral hinge, or one whose moment never rises through zero, stays at 0.
-    double best = 0, V = 0, V_best = std::numeric_limits<double>::infinity();
+    struct Minimum {
+      double beta, V;
+    };
+    std::vector<Minimum> minima;
+    double V = 0, V_low = 0, V_high = 0;
     for (int k = 0; k < kSamples && moment_max > 1e-9 * scale; ++k) {
       if (moment[k] < 0 && moment[k + 1] >= 0) {
         const double t = moment[k] / (moment[k] - moment[k + 1]);  // R linear in between
-        const double V_zero = V + 0.5 * moment[k] * t * step;
-        if (V_zero < V_best) {
-          V_best = V_zero;
-          best = beta[k] + t * step;
-        }
+        minima.push_back({beta[k] + t * step, V + 0.5 * moment[k] * t * step});
       }
       V += 0.5 * step * (moment[k] + moment[k + 1]);
+      V_low = std::min(V_low, V);
+      V_high = std::max(V_high, V);
+    }
+    // Minima whose energies agree to 1% of V's range over the turn (more than the rule's
+    // error; two minima of a pitch link's spring both have V = 0) are ties, and a tie goes
+    // to the angle nearest zero, where the case's geometry was drawn.
+    double V_best = std::numeric_limits<double>::infinity(), best = 0;
+    for (const Minimum& m : minima) V_best = std::min(V_best, m.V);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Minimum& m : minima) {
+      if (m.V <= V_best + 0.01 * (V_high - V_low) && std::abs(m.beta) < nearest) {
+        nearest = std::abs(m.beta);
+        best = m.beta;
+      }
     }
     q(i) = best;
   }

@@ -4,11 +4,22 @@
 #include <Eigen/Core>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "rotorbeam/analysis/blade_system.h"
 #include "rotorbeam/analysis/equilibrium.h"
 
 namespace rotorbeam {
+
+/// A force element's state: a spring_damper's elongation [m] and tension [N], or a bushing's
+/// deflection (translation [m], rotation vector [rad]) and load (force [N], moment [N m]) of
+/// `to` relative to `from`, in the frame of `from`.
+struct ForceElementReport {
+  std::string name;
+  ForceElementSpec::Type type = ForceElementSpec::Type::spring_damper;
+  Eigen::VectorXd deflection;
+  Eigen::VectorXd load;
+};
 
 struct EquilibriumSummary {
   double omega = 0;  ///< [rad/s]
@@ -19,6 +30,7 @@ struct EquilibriumSummary {
   double tip_elastic_twist_deg = 0;                            ///< theta_flex [deg]
   RootLoads root_loads;
   std::map<std::string, double> hinges_deg;  ///< e.g. "flap_deg", in (-180, 180]
+  std::vector<ForceElementReport> force_elements;  ///< in the case's order
 };
 
 /// A hinge angle [rad] as reported [deg]: in (-180, 180]. The state keeps its own value (a

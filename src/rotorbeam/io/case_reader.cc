@@ -36,6 +36,7 @@
 
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/radial_axis.h"
+#include "rotorbeam/mbs/root_chain.h"
 
 namespace rotorbeam {
 namespace {
@@ -66,6 +67,8 @@ constexpr std::size_t kMaxLoads = 10000;
 constexpr std::size_t kMaxDampingRatios = 1000;
 constexpr std::size_t kMaxMeshNodes = 2001;
 constexpr std::size_t kMaxProfilePoints = 10000;
+constexpr std::size_t kMaxForceElements = 100;
+constexpr std::size_t kMaxTablePoints = 10000;
 constexpr int kMaxElements = 2000;
 constexpr int kMaxBlades = 64;
 // The largest magnitude of any number of a case in its SI unit (docs/case-file.md). No real
@@ -92,11 +95,11 @@ constexpr double kTipTol = 1e-6;
 // map's type or kind is known (omega_profile, root steps, time functions, structural damping),
 // its keys are checked further against a subset.
 using Keys = std::vector<std::string_view>;
-const Keys kCaseKeys = {"name", "rotor", "root", "blade", "model"};
+const Keys kCaseKeys = {"name", "rotor", "root", "blade", "force_elements", "model"};
 const Keys kRotorKeys = {"omega", "blades", "gravity", "omega_profile"};
 const Keys kOmegaProfileKeys = {"type", "omega", "duration", "points"};
 const Keys kRootStepKeys = {"offset",      "hinge",  "stiffness", "damping",
-                            "neutral_deg", "rotate", "angle_deg", "rigid_body"};
+                            "neutral_deg", "rotate", "angle_deg", "rigid_body", "name"};
 const Keys kRigidBodyKeys = {"mass", "cg", "inertia"};
 const Keys kBladeKeys = {"axis", "sections", "sections_file", "point_masses", "loads", "mesh"};
 const Keys kAxisPointKeys = {"x", "y", "z", "twist_deg"};
@@ -107,6 +110,10 @@ const Keys kPointMassKeys = {"s", "r", "r_R", "mass", "offset"};
 const Keys kLoadKeys = {"s", "force", "moment", "time"};
 const Keys kTimeFunctionKeys = {"type", "start", "duration", "points"};
 const Keys kMeshKeys = {"elements", "nodes_s"};
+const Keys kForceElementKeys = {"name",        "type",          "from",       "to",
+                                "stiffness",   "damping",       "force_table", "damping_table",
+                                "free_length"};
+const Keys kMarkerKeys = {"body", "point"};
 const Keys kModelKeys = {"shape_functions", "geometric_stiffness", "structural_damping"};
 const Keys kStructuralDampingKeys = {"type", "beta", "ratios"};
 
@@ -114,7 +121,7 @@ struct KeyTable {
   std::string_view path;  // of the map
   const Keys* keys;
 };
-const std::array<KeyTable, 14> kKeyTables = {{{"", &kCaseKeys},
+const std::array<KeyTable, 17> kKeyTables = {{{"", &kCaseKeys},
                                               {"rotor", &kRotorKeys},
                                               {"rotor.omega_profile", &kOmegaProfileKeys},
                                               {"root[i]", &kRootStepKeys},
@@ -126,6 +133,9 @@ const std::array<KeyTable, 14> kKeyTables = {{{"", &kCaseKeys},
                                               {"blade.loads[i]", &kLoadKeys},
                                               {"blade.loads[i].time", &kTimeFunctionKeys},
                                               {"blade.mesh", &kMeshKeys},
+                                              {"force_elements[i]", &kForceElementKeys},
+                                              {"force_elements[i].from", &kMarkerKeys},
+                                              {"force_elements[i].to", &kMarkerKeys},
                                               {"model", &kModelKeys},
                                               {"model.structural_damping", &kStructuralDampingKeys}}};
 
@@ -456,6 +466,15 @@ class Reader {
   StructuralDampingSpec ReadStructuralDamping(const YAML::Node& node,
                                               const std::string& path) const;
   ModelOptions ReadModel(const YAML::Node& node, const std::string& path) const;
+  std::vector<ForceElementSpec> ReadForceElements(const YAML::Node& node, const std::string& path,
+                                                  const std::vector<RootStep>& root) const;
+  ForceElementSpec ReadForceElement(const YAML::Node& node, const std::string& path,
+                                    const std::vector<RootStep>& root) const;
+  MarkerSpec ReadMarker(const YAML::Node& node, const std::string& path,
+                        const std::vector<RootStep>& root) const;
+  std::vector<std::pair<double, double>> ReadForceTable(const YAML::Node& node,
+                                                        const std::string& path,
+                                                        std::string_view columns) const;
   double ReadArcLength(const YAML::Node& node, const std::string& path, double length) const;
   double ReadStation(const Map& m, const AxisStations& axis, double tip_tol,
                      bool check_s_range) const;
@@ -756,6 +775,9 @@ Case Reader::ReadCase(const std::string& yaml) const {
   c.rotor = ReadRotor(top.Required("rotor"), top.Path("rotor"));
   if (const YAML::Node* root = top.Find("root")) c.root = ReadRoot(*root, top.Path("root"));
   c.blade = ReadBlade(top.Required("blade"), top.Path("blade"), c.root);
+  if (const YAML::Node* f = top.Find("force_elements")) {
+    c.force_elements = ReadForceElements(*f, top.Path("force_elements"), c.root);
+  }
   if (const YAML::Node* model = top.Find("model")) c.model = ReadModel(*model, top.Path("model"));
   return c;
 }
@@ -829,6 +851,14 @@ std::vector<RootStep> Reader::ReadRoot(const YAML::Node& node, const std::string
   int hinges = 0;
   for (std::size_t i = 0; i < node.size(); ++i) {
     steps.push_back(ReadRootStep(node[i], Index(path, i)));
+    const std::string& name = steps.back().name;
+    for (std::size_t k = 0; k < i && !name.empty(); ++k) {
+      if (steps[k].name == name) {
+        Fail(node[i]["name"], Member(Index(path, i), "name"),
+             fmt::format("the name '{}' is already that of root[{}]: names must be unique", name,
+                         k));
+      }
+    }
     if (steps.back().kind == RootStep::Kind::hinge && ++hinges > kMaxHinges) {
       Fail(node[i], Index(path, i),
            fmt::format("at most {} hinges per blade, this is hinge {}", kMaxHinges, hinges));
@@ -850,9 +880,9 @@ RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) c
   if (kind == nullptr) {
     Fail(node, path, "expected a root step with one of the keys offset, hinge, rotate, rigid_body");
   }
-  std::vector<std::string_view> allowed = {kind->key};
-  if (kind->key == "hinge") allowed = {"hinge", "stiffness", "damping", "neutral_deg"};
-  if (kind->key == "rotate") allowed = {"rotate", "angle_deg"};
+  std::vector<std::string_view> allowed = {kind->key, "name"};
+  if (kind->key == "hinge") allowed = {"hinge", "stiffness", "damping", "neutral_deg", "name"};
+  if (kind->key == "rotate") allowed = {"rotate", "angle_deg", "name"};
   for (const Map::Entry& entry : m.entries()) {
     if (!Contains(allowed, entry.key)) {
       Fail(entry.key_node, m.Path(entry.key),
@@ -862,6 +892,16 @@ RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) c
   }
 
   RootStep step;
+  if (const YAML::Node* n = m.Find("name")) {
+    step.name = ReadText(*n, m.Path("name"));
+    if (step.name.empty() || step.name == "hub" || step.name == "support" ||
+        step.name == "blade") {
+      Fail(*n, m.Path("name"),
+           fmt::format("expected a name for the frame after this step other than hub, support "
+                       "and blade (which markers use for those bodies), got '{}'",
+                       step.name));
+    }
+  }
   const std::string kind_path = m.Path(kind->key);
   if (kind->key == "offset") {
     step.kind = RootStep::Kind::offset;
@@ -891,6 +931,155 @@ RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) c
     step.rigid_body = ReadRigidBody(kind->value, kind_path);
   }
   return step;
+}
+
+std::vector<ForceElementSpec> Reader::ReadForceElements(const YAML::Node& node,
+                                                        const std::string& path,
+                                                        const std::vector<RootStep>& root) const {
+  CheckList(node, path, 0, kMaxForceElements, "force elements");
+  std::vector<ForceElementSpec> elements;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    elements.push_back(ReadForceElement(node[i], Index(path, i), root));
+    for (std::size_t k = 0; k < i; ++k) {
+      if (elements[k].name == elements.back().name) {
+        Fail(node[i]["name"], Member(Index(path, i), "name"),
+             fmt::format("the name '{}' is already that of {}[{}]: names must be unique",
+                         elements.back().name, path, k));
+      }
+    }
+  }
+  return elements;
+}
+
+ForceElementSpec Reader::ReadForceElement(const YAML::Node& node, const std::string& path,
+                                          const std::vector<RootStep>& root) const {
+  const Map m(*this, node, path, kForceElementKeys,
+              "a force element (a map with the keys name, type, from, to and its properties)");
+  ForceElementSpec f;
+  f.key_path = path;
+  f.name = path;
+  if (const YAML::Node* n = m.Find("name")) f.name = ReadText(*n, m.Path("name"));
+  f.type = ReadEnum<ForceElementSpec::Type>(m.Required("type"), m.Path("type"),
+                                            {{"spring_damper", ForceElementSpec::Type::spring_damper},
+                                             {"bushing", ForceElementSpec::Type::bushing}});
+  const bool spring = f.type == ForceElementSpec::Type::spring_damper;
+  const std::vector<std::string_view> allowed =
+      spring ? std::vector<std::string_view>{"name", "type", "from", "to", "stiffness", "damping",
+                                             "force_table", "damping_table", "free_length"}
+             : std::vector<std::string_view>{"name", "type", "from", "to", "stiffness", "damping"};
+  for (const Map::Entry& entry : m.entries()) {
+    if (!Contains(allowed, entry.key)) {
+      Fail(entry.key_node, m.Path(entry.key),
+           fmt::format("key '{}' does not belong to a force element of type {} (expected one of: "
+                       "{})",
+                       entry.key, spring ? "spring_damper" : "bushing", JoinKeys(allowed)));
+    }
+  }
+  f.from = ReadMarker(m.Required("from"), m.Path("from"), root);
+  f.to = ReadMarker(m.Required("to"), m.Path("to"), root);
+  const RootChain chain = MakeRootChain(root);
+  if (HingesUpTo(chain, f.from.root_step) == HingesUpTo(chain, f.to.root_step)) {
+    Fail(m.Required("to"), m.Path("to"),
+         "expected markers on two bodies that a hinge moves relative to each other: no hinge "
+         "lies between from and to, so the element would do nothing");
+  }
+  if (!spring) {
+    f.stiffness = ReadVector<6>(m.Required("stiffness"), m.Path("stiffness"), Bound::non_negative);
+    if (const YAML::Node* n = m.Find("damping")) {
+      f.damping6 = ReadVector<6>(*n, m.Path("damping"), Bound::non_negative);
+    }
+    return f;
+  }
+  const auto read_law = [&](std::string_view coefficient, std::string_view table,
+                            std::string_view columns, ForceLawSpec* law) {
+    const YAML::Node* c = m.Find(coefficient);
+    const YAML::Node* t = m.Find(table);
+    if (c != nullptr && t != nullptr) {
+      Fail(*t, m.Path(table), fmt::format("expected {} or {}, not both", coefficient, table));
+    }
+    if (c != nullptr) law->coefficient = ReadNumber(*c, m.Path(coefficient), Bound::non_negative);
+    if (t != nullptr) law->table = ReadForceTable(*t, m.Path(table), columns);
+    return c != nullptr || t != nullptr;
+  };
+  const bool elastic = read_law("stiffness", "force_table", "[elongation_m, force_N]", &f.elastic);
+  const bool damped = read_law("damping", "damping_table", "[rate_m_s, force_N]", &f.damping);
+  if (!elastic && !damped) {
+    Fail(node, path,
+         "expected a spring_damper with stiffness or force_table, damping or damping_table "
+         "(or both)");
+  }
+  const std::vector<double> zero(chain.hinges.size(), 0.0);
+  const auto at_zero = [&](const MarkerSpec& marker) {
+    const FramePose<double> pose = PoseAfterStep<double>(chain, marker.root_step, zero);
+    return Eigen::Vector3d(pose.p + pose.R * marker.point);
+  };
+  const double reference = (at_zero(f.to) - at_zero(f.from)).norm();
+  if (const YAML::Node* n = m.Find("free_length")) {
+    f.free_length_reference = n->IsScalar() && n->Scalar() == "reference";
+    if (!f.free_length_reference) {
+      f.free_length = ReadNumber(*n, m.Path("free_length"), Bound::positive);
+    }
+  }
+  if (!(reference > 1e-9)) {
+    Fail(m.Required("to"), m.Path("to"),
+         fmt::format("expected markers apart with every hinge at zero: a spring_damper acts "
+                     "along the line between them, but they are {:.3g} m apart",
+                     reference));
+  }
+  return f;
+}
+
+MarkerSpec Reader::ReadMarker(const YAML::Node& node, const std::string& path,
+                              const std::vector<RootStep>& root) const {
+  const Map m(*this, node, path, kMarkerKeys, "a marker (a map with the keys body and point)");
+  const YAML::Node& body = m.Required("body");
+  const std::string name = ReadText(body, m.Path("body"));
+  MarkerSpec marker;
+  std::vector<std::string_view> names = {"hub"};
+  for (std::size_t i = 0; i < root.size(); ++i) {
+    if (root[i].name.empty()) continue;
+    names.push_back(root[i].name);
+    if (root[i].name == name) marker.root_step = static_cast<int>(i);
+  }
+  if (name == "blade" || name == "support") {
+    Fail(body, m.Path("body"),
+         fmt::format("markers on the {} are not supported in this version: expected hub or the "
+                     "name of a root step (the frame after it; here {})",
+                     name, JoinKeys(names)));
+  }
+  if (name != "hub" && marker.root_step < 0) {
+    Fail(body, m.Path("body"),
+         fmt::format("expected hub or the name of a root step (the frame after it; here {}), "
+                     "got '{}'",
+                     JoinKeys(names), Excerpt(name)));
+  }
+  marker.point = ReadVector<3>(m.Required("point"), m.Path("point"));
+  return marker;
+}
+
+std::vector<std::pair<double, double>> Reader::ReadForceTable(const YAML::Node& node,
+                                                              const std::string& path,
+                                                              std::string_view columns) const {
+  CheckList(node, path, 2, kMaxTablePoints, fmt::format("points {}", columns));
+  std::vector<std::pair<double, double>> table;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node point = node[i];
+    const std::string point_path = Index(path, i);
+    if (!point.IsSequence() || point.size() != 2) {
+      Fail(point, point_path,
+           fmt::format("expected a point {} (a list of 2 numbers), got {}", columns,
+                       Describe(point)));
+    }
+    const double x = ReadNumber(point[0], Index(point_path, 0), Bound::any);
+    const double force = ReadNumber(point[1], Index(point_path, 1), Bound::any);
+    if (!table.empty() && !(x > table.back().first)) {
+      Fail(point[0], Index(point_path, 0),
+           fmt::format("expected the first column increasing strictly, got {} after {}", x,
+                       table.back().first));
+    }
+    table.emplace_back(x, force);
+  }
+  return table;
 }
 
 RigidBodySpec Reader::ReadRigidBody(const YAML::Node& node, const std::string& path) const {

@@ -41,6 +41,7 @@ struct RigidBodySpec {
 struct RootStep {
   enum class Kind { offset, hinge, rotate, rigid_body };
   Kind kind = Kind::offset;
+  std::string name;  ///< optional: markers name the frame after this step by it
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< Kind::offset [m]
   HingeAxis hinge = HingeAxis::flap;                 ///< Kind::hinge
   double stiffness = 0.0;                            ///< [N m/rad]
@@ -115,6 +116,37 @@ struct CaseInput {
   std::string sha256;  ///< of the file's bytes (of the text for a case read from a string)
 };
 
+/// A point fixed in a body (`force_elements[i].from`, `.to`): in the hub frame H, or in the
+/// frame after a named root step, in that frame's components.
+struct MarkerSpec {
+  int root_step = -1;  ///< the named root step; -1: the hub frame H
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< [m]
+};
+
+/// A force law of a spring_damper: linear (force = coefficient * x) or a piecewise-linear
+/// table of (x, force), extrapolated linearly beyond its ends.
+struct ForceLawSpec {
+  double coefficient = 0.0;                      ///< [N/m] or [N s/m]
+  std::vector<std::pair<double, double>> table;  ///< (x, force [N]); empty: linear
+};
+
+/// A force element between two markers (`force_elements[i]`), one per blade.
+struct ForceElementSpec {
+  enum class Type { spring_damper, bushing };
+  Type type = Type::spring_damper;
+  std::string name;
+  std::string key_path;  ///< `force_elements[i]`
+  MarkerSpec from, to;
+  // spring_damper: force along the line from `from` to `to`
+  ForceLawSpec elastic;  ///< of the elongation [m]: stiffness or force_table
+  ForceLawSpec damping;  ///< of the elongation rate [m/s]: damping or damping_table
+  bool free_length_reference = true;  ///< the distance of the markers with every hinge at 0
+  double free_length = 0.0;           ///< [m] otherwise
+  // bushing: (translation, rotation) of `to` relative to `from`, in `from`'s frame
+  Eigen::Matrix<double, 6, 1> stiffness = Eigen::Matrix<double, 6, 1>::Zero();  ///< N/m, N m/rad
+  Eigen::Matrix<double, 6, 1> damping6 = Eigen::Matrix<double, 6, 1>::Zero();   ///< N s/m, N m s/rad
+};
+
 struct Case {
   std::string name;
   std::string source;  ///< file name the case was read from (for messages)
@@ -122,6 +154,7 @@ struct Case {
   Rotor rotor;
   std::vector<RootStep> root;
   BladeSpec blade;
+  std::vector<ForceElementSpec> force_elements;
   ModelOptions model;
 };
 

@@ -102,6 +102,9 @@ Model BuildModel(const Case& c) {
   const ZeroAnglePose pose = PoseAtZeroAngles(m.chain);
   m.R_HF = pose.R;
   m.p_HF = pose.p;
+  for (const ForceElementSpec& f : c.force_elements) {
+    m.force_elements.push_back(MakeForceElement(f, m.chain));
+  }
 
   const Polyline axis(c.blade.axis);
   const SectionTable table(c.blade.sections);

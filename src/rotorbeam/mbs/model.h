@@ -16,6 +16,7 @@
 
 #include "rotorbeam/beam/beam_element.h"
 #include "rotorbeam/mbs/case.h"
+#include "rotorbeam/mbs/force_element.h"
 #include "rotorbeam/mbs/root_chain.h"
 
 namespace rotorbeam {
@@ -34,6 +35,7 @@ struct Model {
   Rotor rotor;
   ModelOptions options;
   RootChain chain;
+  std::vector<ForceElement> force_elements;  ///< between the hub and the chain's frames
   /// Pose of the FFR (blade root frame) in the hub frame H with all hinge angles zero: R_HF
   /// maps FFR components to H.
   Eigen::Matrix3d R_HF = Eigen::Matrix3d::Identity();

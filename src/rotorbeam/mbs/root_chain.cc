@@ -58,6 +58,12 @@ RootChain MakeRootChain(const std::vector<RootStep>& root) {
   return chain;
 }
 
+int HingesUpTo(const RootChain& chain, int step) {
+  int count = 0;
+  for (int i = 0; i <= step; ++i) count += chain.steps[i].kind == RootChain::Step::Kind::hinge;
+  return count;
+}
+
 ZeroAnglePose PoseAtZeroAngles(const RootChain& chain) {
   const std::vector<double> zero(chain.hinges.size(), 0.0);
   const ChainState<double> state = EvaluateChain<double>(chain, {}, zero, zero, zero);

@@ -135,6 +135,41 @@ ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
   return out;
 }
 
+/// The pose in the blade's hub frame of the frame after chain step `step` (-1: the hub frame
+/// itself) at hinge angles beta: the frames that force elements' markers are fixed in.
+template <typename T>
+struct FramePose {
+  Mat3<T> R;  ///< frame components -> hub components
+  Vec3<T> p;  ///< origin [m]
+};
+template <typename T>
+FramePose<T> PoseAfterStep(const RootChain& chain, int step, const std::vector<T>& beta) {
+  FramePose<T> f{Mat3<T>::Identity(), Vec3<T>::Zero()};
+  for (int i = 0; i <= step; ++i) {
+    const RootChain::Step& s = chain.steps[i];
+    switch (s.kind) {
+      case RootChain::Step::Kind::offset:
+        f.p += f.R * s.offset.cast<T>();
+        break;
+      case RootChain::Step::Kind::rotate:
+        f.R = f.R * s.rotation.cast<T>();
+        break;
+      case RootChain::Step::Kind::hinge: {
+        const Vec3<T> n = chain.hinges[s.index].axis.cast<T>();
+        f.R = f.R * RotationFromVector<T>(Vec3<T>(n * beta[s.index]));
+        break;
+      }
+      case RootChain::Step::Kind::body:
+        break;
+    }
+  }
+  return f;
+}
+
+/// The number of hinges among steps 0 to `step` (-1: none): the frame after `step` moves
+/// with hinges 0 to that number - 1 alone.
+int HingesUpTo(const RootChain& chain, int step);
+
 /// The pose of the blade's floating frame in the hub frame with every hinge angle zero: the
 /// undeformed geometry that the model is built in and that stations by radius refer to.
 struct ZeroAnglePose {

@@ -19,6 +19,16 @@ nlohmann::json Fractions(const EnergyFractions& e) {
 nlohmann::json ToJson(const EquilibriumSummary& s) {
   nlohmann::json hinges = nlohmann::json::object();
   for (const auto& [name, value] : s.hinges_deg) hinges[name] = value;
+  nlohmann::json elements = nlohmann::json::object();
+  for (const ForceElementReport& f : s.force_elements) {
+    const std::vector<double> e(f.deflection.begin(), f.deflection.end()),
+        load(f.load.begin(), f.load.end());
+    if (f.type == ForceElementSpec::Type::spring_damper) {
+      elements[f.name] = {{"type", "spring_damper"}, {"elongation", e[0]}, {"force", load[0]}};
+    } else {
+      elements[f.name] = {{"type", "bushing"}, {"deflection", e}, {"load", load}};
+    }
+  }
   return {{"omega", s.omega},
           {"converged", s.converged},
           {"iterations", s.iterations},
@@ -27,6 +37,7 @@ nlohmann::json ToJson(const EquilibriumSummary& s) {
            {{"displacement", Vec(s.tip_displacement)},
             {"elastic_twist_deg", s.tip_elastic_twist_deg}}},
           {"hinges", hinges},
+          {"force_elements", elements},
           {"root_loads",
            {{"force", Vec(s.root_loads.force)}, {"moment", Vec(s.root_loads.moment)}}}};
 }

@@ -45,11 +45,12 @@ MovingState SomeMovingState(const Case& c = testing::ArticulatedBladeCase()) {
   return s;
 }
 
-// Central differences of R in the coordinate set `which` (0: z, 1: z', 2: z'').
-Eigen::MatrixXd Differences(const MovingState& s, int which) {
+// Central differences of R in the coordinate set `which` (0: z, 1: z', 2: z''), by default
+// with the steps of the tests below.
+Eigen::MatrixXd Differences(const MovingState& s, int which, double step = 0.0) {
   const int n = s.model.free_dofs();
   Eigen::MatrixXd fd(n, n);
-  const double h = which == 0 ? 1e-7 : which == 1 ? 1e-2 : 1.0;
+  const double h = step > 0.0 ? step : which == 0 ? 1e-7 : which == 1 ? 1e-2 : 1.0;
   for (int j = 0; j < n; ++j) {
     Eigen::VectorXd v[2][3] = {{s.z, s.zd, s.zdd}, {s.z, s.zd, s.zdd}};
     v[0][which](j) += h;
@@ -147,6 +148,52 @@ TEST(Multibody, JacobiansMatchCentralDifferencesWithOneTwoFourAndSixHinges) {
     EXPECT_GT(K.bottomRows(count).norm(), 0.0);
     EXPECT_GT(M.topRightCorner(nf, count).norm(), 0.0);
   }
+}
+
+// The articulated blade with force elements: a pitch link with tables from the hub to the
+// pitch horn, a bushing from the hub to the frame after the lag hinge, a linear
+// spring_damper between that frame and the horn; tolerances as above.
+TEST(Multibody, JacobiansMatchCentralDifferencesWithForceElements) {
+  Case c = testing::ArticulatedBladeCase();
+  ASSERT_EQ(c.root[3].kind, RootStep::Kind::hinge);
+  ASSERT_EQ(c.root[5].kind, RootStep::Kind::hinge);
+  c.root[3].name = "cuff";
+  c.root[5].name = "horn";
+  ForceElementSpec link;
+  link.from = {-1, Eigen::Vector3d(0.3, 0.1, -0.2)};
+  link.to = {5, Eigen::Vector3d(0.0, 0.1, 0.0)};
+  link.elastic.table = {{-0.01, -2.0e4}, {0.0, 0.0}, {0.01, 5.0e4}};
+  link.damping.table = {{-1.0, -300.0}, {0.0, 0.0}, {1.0, 100.0}};
+  ForceElementSpec bushing;
+  bushing.type = ForceElementSpec::Type::bushing;
+  bushing.from = {-1, Eigen::Vector3d(0.25, 0.0, 0.0)};
+  bushing.to = {3, Eigen::Vector3d::Zero()};
+  bushing.stiffness << 1e5, 2e5, 3e5, 2e3, 3e3, 4e3;
+  bushing.damping6 << 10.0, 20.0, 30.0, 5.0, 6.0, 7.0;
+  ForceElementSpec damper;
+  damper.from = {3, Eigen::Vector3d(0.02, -0.05, 0.0)};
+  damper.to = {5, Eigen::Vector3d(0.1, -0.08, 0.01)};
+  damper.elastic.coefficient = 3e4;
+  damper.damping.coefficient = 200.0;
+  c.force_elements = {link, bushing, damper};
+  const MovingState s = SomeMovingState(c);
+  ASSERT_EQ(s.model.force_elements.size(), 3u);
+  const Linearization lin = EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::all);
+  const Eigen::VectorXd r0 =
+      EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::none).residual;
+  // the force elements are in the residual: without them it differs in the hinge rows alone
+  Case bare = c;
+  bare.force_elements.clear();
+  const MovingState sb = SomeMovingState(bare);
+  const Eigen::VectorXd rb =
+      EvaluateBlade(sb.model, s.z, s.zd, s.zdd, s.drive, Jacobians::none).residual;
+  const int nf = s.model.flexible_dofs();
+  EXPECT_EQ((r0 - rb).head(nf).norm(), 0.0);
+  EXPECT_GT((r0 - rb).tail(3).norm(), 1e-3 * r0.tail(3).norm());
+  // D by steps of 1e-4 here: the link's damping table is piecewise linear in the rates
+  ExpectClose(lin.K, Differences(s, 0), 3, 1e-6, 1e-7, r0, "K");
+  ExpectClose(lin.D, Differences(s, 1, 1e-4), 3, 1e-7, 1e-4, r0, "D");
+  ExpectClose(lin.M, Differences(s, 2), 3, 1e-9, 1.0, r0, "M");
 }
 
 TEST(Multibody, MassMatrixWithHingesIsSymmetricPositiveDefinite) {
