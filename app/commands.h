@@ -2,11 +2,13 @@
 // The CLI's commands (docs/cli.md). Each returns the process exit status;
 // bad input throws InputError (exit 2), a failed computation returns 1.
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "rotorbeam/math/enum_names.h"
 #include "rotorbeam/mbs/case.h"
 #include "rotorbeam/mbs/model.h"
 
@@ -41,8 +43,18 @@ struct SweepOptions {
 
 /// `simulate --from`: where the time integration starts.
 enum class InitialState { equilibrium, undeformed };
+template <>
+struct NameTable<InitialState> {
+  static constexpr std::array<EnumName<InitialState>, 2> names = {
+      {{InitialState::equilibrium, "equilibrium"}, {InitialState::undeformed, "undeformed"}}};
+};
 /// `simulate --model`: full (nonlinear) or modal (linear, reduced: modal_model.h).
 enum class SimulationModel { full, modal };
+template <>
+struct NameTable<SimulationModel> {
+  static constexpr std::array<EnumName<SimulationModel>, 2> names = {
+      {{SimulationModel::full, "full"}, {SimulationModel::modal, "modal"}}};
+};
 
 /// `simulate` options (docs/cli.md, "simulate").
 struct SimulateOptions {

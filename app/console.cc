@@ -21,15 +21,15 @@ std::string FormatEquilibrium(const EquilibriumSummary& s) {
   for (const auto& [name, value] : s.hinges_deg) out += fmt::format("  {}: {:.6f}\n", name, value);
   for (const ForceElementReport& f : s.force_elements) {
     if (f.type == ForceElementSpec::Type::spring_damper) {
-      out += fmt::format("  {} (spring_damper): elongation {: .6e} m, force {: .6e} N\n", f.name,
-                         f.deflection(0), f.load(0));
+      out += fmt::format("  {} ({}): elongation {: .6e} m, force {: .6e} N\n", f.name,
+                         NameOf(f.type), f.deflection(0), f.load(0));
       continue;
     }
-    out += fmt::format("  {} (bushing, in the frame of from): translation [m] {: .6e} {: .6e} "
+    out += fmt::format("  {} ({}, in the frame of from): translation [m] {: .6e} {: .6e} "
                        "{: .6e}, rotation [rad] {: .6e} {: .6e} {: .6e}\n"
                        "      force [N] {: .6e} {: .6e} {: .6e}, moment [N m] {: .6e} {: .6e} "
                        "{: .6e}\n",
-                       f.name, f.deflection(0), f.deflection(1), f.deflection(2), f.deflection(3),
+                       f.name, NameOf(f.type), f.deflection(0), f.deflection(1), f.deflection(2), f.deflection(3),
                        f.deflection(4), f.deflection(5), f.load(0), f.load(1), f.load(2),
                        f.load(3), f.load(4), f.load(5));
   }

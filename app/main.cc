@@ -25,10 +25,8 @@ void AddAnalysisOptions(CLI::App* cmd, rotorbeam::AnalysisOptions* opt) {
                   "rotor speed [rad/s], 0 to 1e6 (default: the case's rotor.omega)")
       ->type_name("W")
       ->check(Within(0.0, 1e6));
-  AddChoiceOption(cmd, "--shape-functions", &opt->shape_functions,
-                  rotorbeam::Choices<rotorbeam::ShapeFunctions>{
-                      {"complemented", rotorbeam::ShapeFunctions::complemented},
-                      {"translational", rotorbeam::ShapeFunctions::translational}},
+  AddChoiceOption<rotorbeam::ShapeFunctions>(
+      cmd, "--shape-functions", &opt->shape_functions,
                   "the S that projects the inertial loads Q_v^f (paper eq. 15) (default: the "
                   "case's model.shape_functions, else complemented)");
   cmd->add_option("--json", opt->json,
@@ -160,10 +158,8 @@ int main(int argc, char** argv) {
                                    sopt.dt))
       ->type_name("DT")
       ->check(Within(1e-9, 1e6));
-  AddChoiceOption(simulate, "--from", &sopt.from,
-                  rotorbeam::Choices<rotorbeam::InitialState>{
-                      {"equilibrium", rotorbeam::InitialState::equilibrium},
-                      {"undeformed", rotorbeam::InitialState::undeformed}},
+  AddChoiceOption<rotorbeam::InitialState>(
+      simulate, "--from", &sopt.from,
                   "initial state: the equilibrium at the initial speed, or undeformed at rest "
                   "(default: equilibrium)");
   simulate->add_option("--rho-inf", sopt.rho_inf,
@@ -179,10 +175,8 @@ int main(int argc, char** argv) {
                                    sopt.substeps))
       ->type_name("N")
       ->check(Within(1, 100000));
-  AddChoiceOption(simulate, "--model", &sopt.model,
-                  rotorbeam::Choices<rotorbeam::SimulationModel>{
-                      {"full", rotorbeam::SimulationModel::full},
-                      {"modal", rotorbeam::SimulationModel::modal}},
+  AddChoiceOption<rotorbeam::SimulationModel>(
+      simulate, "--model", &sopt.model,
                   "full (nonlinear) or modal (linear, reduced to --modal-modes modes per blade "
                   "about the equilibrium at a constant speed) (default: full)");
   simulate->add_option("--modal-modes", sopt.modal_modes,

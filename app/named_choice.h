@@ -6,38 +6,35 @@
 // shows them as the option's value in the help, and refuses anything else (exit 2).
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <type_traits>
-#include <utility>
-#include <vector>
+
+#include "rotorbeam/math/enum_names.h"
 
 namespace rotorbeam {
 
+/// "a|b|c": the names of E (its NameTable), as the help shows the option's value.
 template <typename E>
-using Choices = std::vector<std::pair<std::string, E>>;
-
-/// "a|b|c": the names of `choices`, as the help shows the option's value.
-template <typename E>
-std::string ChoiceNames(const Choices<E>& choices) {
+std::string ChoiceNames() {
   std::string names;
-  for (const auto& [name, value] : choices) names += (names.empty() ? "" : "|") + name;
+  for (const EnumName<E>& n : NameTable<E>::names) {
+    names += (names.empty() ? "" : "|") + std::string(n.name);
+  }
   return names;
 }
 
-/// Adds `name` taking one of the names of `choices` into `*target` (an enum, or an optional
-/// of one).
+/// Adds `name` taking one of the names of E into `*target` (an E, or an optional of one).
 template <typename E, typename Target>
 CLI::Option* AddChoiceOption(CLI::App* app, const std::string& name, Target* target,
-                             const Choices<E>& choices, const std::string& description) {
-  const std::string names = ChoiceNames(choices);
+                             const std::string& description) {
+  const std::string names = ChoiceNames<E>();
   // The validator turns a name into the number CLI11 then reads the enum from.
   const CLI::Validator by_name(
-      [choices, names](std::string& text) -> std::string {
-        for (const auto& [choice, value] : choices) {
-          if (text == choice) {
-            text = std::to_string(static_cast<std::underlying_type_t<E>>(value));
-            return {};
-          }
+      [names](std::string& text) -> std::string {
+        if (const std::optional<E> value = ParseName<E>(text)) {
+          text = std::to_string(static_cast<std::underlying_type_t<E>>(*value));
+          return {};
         }
         return "expected one of " + names + ", got '" + text + "'";
       },

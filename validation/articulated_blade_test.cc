@@ -145,7 +145,7 @@ std::vector<std::vector<double>> CsvRows(const std::string& text,
     std::istringstream r(line);
     std::vector<double> row;
     while (std::getline(r, cell, ','))
-      row.push_back(ModeTypeFromString(cell) ? 0.0 : std::stod(cell));
+      row.push_back(ParseName<ModeType>(cell) ? 0.0 : std::stod(cell));
     rows.push_back(row);
   }
   return rows;

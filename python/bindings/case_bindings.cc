@@ -45,15 +45,15 @@ py::list Points(const std::vector<std::pair<double, double>>& table) {
 py::dict TimeFunctionDict(const TimeFunction& f) {
   py::dict d;
   switch (f.type) {
-    case TimeFunction::Type::constant: d["type"] = "constant"; break;
-    case TimeFunction::Type::step: d["type"] = "step"; d["start"] = f.start; break;
+    case TimeFunction::Type::constant: break;
+    case TimeFunction::Type::step: d["start"] = f.start; break;
     case TimeFunction::Type::pulse:
-      d["type"] = "pulse";
       d["start"] = f.start;
       d["duration"] = f.duration;
       break;
-    case TimeFunction::Type::table: d["type"] = "table"; d["points"] = Points(f.table); break;
+    case TimeFunction::Type::table: d["points"] = Points(f.table); break;
   }
+  d["type"] = NameOf(f.type);
   return d;
 }
 
@@ -64,28 +64,26 @@ py::dict RotorDict(const Rotor& r) {
   d["gravity"] = List(r.gravity);
   const OmegaProfile& p = r.omega_profile;
   if (p.type == OmegaProfile::Type::smooth_ramp) {
-    d["omega_profile"] = py::dict(py::arg("type") = "smooth_ramp", py::arg("omega") = p.omega,
+    d["omega_profile"] = py::dict(py::arg("type") = NameOf(p.type), py::arg("omega") = p.omega,
                                   py::arg("duration") = p.duration);
   } else if (p.type == OmegaProfile::Type::table) {
-    d["omega_profile"] = py::dict(py::arg("type") = "table", py::arg("points") = Points(p.table));
+    d["omega_profile"] = py::dict(py::arg("type") = NameOf(p.type), py::arg("points") = Points(p.table));
   }
   return d;
 }
 
 py::dict RootStepDict(const RootStep& s) {
-  static const char* kHinge[] = {"flap", "lag", "pitch"};
-  static const char* kRotate[] = {"pitch", "cone", "sweep"};
   py::dict d;
   switch (s.kind) {
     case RootStep::Kind::offset: d["offset"] = List(s.offset); break;
     case RootStep::Kind::hinge:
-      d["hinge"] = kHinge[static_cast<int>(s.hinge)];
+      d["hinge"] = NameOf(s.hinge);
       d["stiffness"] = s.stiffness;
       d["damping"] = s.damping;
       d["neutral_deg"] = s.neutral_deg;
       break;
     case RootStep::Kind::rotate:
-      d["rotate"] = kRotate[static_cast<int>(s.rotate)];
+      d["rotate"] = NameOf(s.rotate);
       d["angle_deg"] = s.angle_deg;
       break;
     case RootStep::Kind::rigid_body: {
@@ -111,13 +109,12 @@ py::dict ForceElementDict(const ForceElementSpec& f, const std::vector<RootStep>
   d["name"] = f.name;
   d["from"] = MarkerDict(f.from, root);
   d["to"] = MarkerDict(f.to, root);
+  d["type"] = NameOf(f.type);
   if (f.type == ForceElementSpec::Type::bushing) {
-    d["type"] = "bushing";
     d["stiffness"] = List(f.stiffness);
     d["damping"] = List(f.damping6);
     return d;
   }
-  d["type"] = "spring_damper";
   const auto law = [&d](const ForceLawSpec& l, const char* coefficient, const char* table) {
     if (l.table.empty()) {
       d[coefficient] = l.coefficient;
@@ -190,16 +187,15 @@ py::dict BladeDict(const BladeSpec& b) {
 py::dict ModelDict(const ModelOptions& m) {
   py::dict damping;
   switch (m.structural_damping.type) {
-    case StructuralDampingSpec::Type::none: damping["type"] = "none"; break;
+    case StructuralDampingSpec::Type::none: break;
     case StructuralDampingSpec::Type::stiffness_proportional:
-      damping["type"] = "stiffness_proportional";
       damping["beta"] = m.structural_damping.beta;
       break;
     case StructuralDampingSpec::Type::modal:
-      damping["type"] = "modal";
       damping["ratios"] = m.structural_damping.ratios;
       break;
   }
+  damping["type"] = NameOf(m.structural_damping.type);
   py::dict d;
   d["shape_functions"] = ToString(m.shape_functions);
   d["geometric_stiffness"] = m.geometric_stiffness;

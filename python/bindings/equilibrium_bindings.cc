@@ -83,12 +83,11 @@ void RegisterEquilibrium(py::module_& m) {
             py::dict out;
             for (const ForceElementReport& f : e.summary.force_elements) {
               py::dict d;
+              d["type"] = NameOf(f.type);
               if (f.type == ForceElementSpec::Type::spring_damper) {
-                d["type"] = "spring_damper";
                 d["elongation"] = f.deflection(0);
                 d["force"] = f.load(0);
               } else {
-                d["type"] = "bushing";
                 d["deflection"] = Eigen::VectorXd(f.deflection);
                 d["load"] = Eigen::VectorXd(f.load);
               }

@@ -139,7 +139,7 @@ void RegisterModes(py::module_& m) {
                              "the Model the modes belong to (DOF map, node arc lengths)")
       .def("frequencies_of_type",
            [](const ModesOut& o, const std::string& type) {
-             const std::optional<ModeType> t = ModeTypeFromString(type);
+             const std::optional<ModeType> t = ParseName<ModeType>(type);
              if (!t) BadArgument("type", "expected flap, lag, torsion or axial, got '" + type + "'");
              return FrequenciesOfType(o.modes, *t);
            },

@@ -236,22 +236,6 @@ std::vector<Eigen::VectorXd> FreeHingeMotions(const Model& model, const Lineariz
 
 }  // namespace
 
-const char* ToString(ModeType type) {
-  switch (type) {
-    case ModeType::flap: return "flap";
-    case ModeType::lag: return "lag";
-    case ModeType::torsion: return "torsion";
-    case ModeType::axial: return "axial";
-  }
-  return "";
-}
-
-std::optional<ModeType> ModeTypeFromString(std::string_view name) {
-  for (ModeType t : {ModeType::flap, ModeType::lag, ModeType::torsion, ModeType::axial})
-    if (name == ToString(t)) return t;
-  return std::nullopt;
-}
-
 ModeType TypeOf(const EnergyFractions& f) {
   const std::pair<double, ModeType> c[] = {{f.flap, ModeType::flap},
                                            {f.lag, ModeType::lag},

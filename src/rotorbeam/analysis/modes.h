@@ -5,12 +5,14 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <array>
 #include <complex>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "rotorbeam/math/enum_names.h"
 #include "rotorbeam/mbs/model.h"
 
 namespace rotorbeam {
@@ -21,10 +23,15 @@ struct EnergyFractions {
 
 /// The direction of motion with the largest share of a mode's kinetic energy.
 enum class ModeType { flap, lag, torsion, axial };
+template <>
+struct NameTable<ModeType> {
+  static constexpr std::array<EnumName<ModeType>, 4> names = {{{ModeType::flap, "flap"},
+                                                               {ModeType::lag, "lag"},
+                                                               {ModeType::torsion, "torsion"},
+                                                               {ModeType::axial, "axial"}}};
+};
 /// "flap", "lag", "torsion", "axial".
-const char* ToString(ModeType type);
-/// The type of that name; nothing for any other text.
-std::optional<ModeType> ModeTypeFromString(std::string_view name);
+inline const char* ToString(ModeType type) { return NameOf(type).data(); }
 /// The largest of the four fractions.
 ModeType TypeOf(const EnergyFractions& f);
 

@@ -433,9 +433,9 @@ class Reader {
   int ReadInteger(const YAML::Node& node, const std::string& path, int min, int max) const;
   bool ReadBool(const YAML::Node& node, const std::string& path) const;
   std::string ReadText(const YAML::Node& node, const std::string& path) const;
+  /// A value named in E's NameTable.
   template <typename E>
-  E ReadEnum(const YAML::Node& node, const std::string& path,
-             std::initializer_list<std::pair<std::string_view, E>> choices) const;
+  E ReadEnum(const YAML::Node& node, const std::string& path) const;
   template <int N>
   Eigen::Matrix<double, N, 1> ReadVector(const YAML::Node& node, const std::string& path,
                                          Bound bound = Bound::any) const;
@@ -625,12 +625,11 @@ std::string Reader::ReadText(const YAML::Node& node, const std::string& path) co
 }
 
 template <typename E>
-E Reader::ReadEnum(const YAML::Node& node, const std::string& path,
-                   std::initializer_list<std::pair<std::string_view, E>> choices) const {
+E Reader::ReadEnum(const YAML::Node& node, const std::string& path) const {
   std::vector<std::string_view> names;
-  for (const auto& [name, value] : choices) {
-    if (node.IsScalar() && node.Scalar() == name) return value;
-    names.push_back(name);
+  for (const EnumName<E>& n : NameTable<E>::names) {
+    if (node.IsScalar() && node.Scalar() == n.name) return n.value;
+    names.push_back(n.name);
   }
   Fail(node, path, fmt::format("expected one of {}, got {}", JoinKeys(names), Describe(node)));
 }
@@ -801,9 +800,7 @@ OmegaProfile Reader::ReadOmegaProfile(const YAML::Node& node, const std::string&
   const Map m(*this, node, path, kOmegaProfileKeys,
               "a map with the keys type and omega, duration (smooth_ramp) or points (table)");
   OmegaProfile profile;
-  profile.type = ReadEnum<OmegaProfile::Type>(
-      m.Required("type"), m.Path("type"),
-      {{"smooth_ramp", OmegaProfile::Type::smooth_ramp}, {"table", OmegaProfile::Type::table}});
+  profile.type = ReadEnum<OmegaProfile::Type>(m.Required("type"), m.Path("type"));
   const bool ramp = profile.type == OmegaProfile::Type::smooth_ramp;
   const std::vector<std::string_view> allowed =
       ramp ? std::vector<std::string_view>{"type", "omega", "duration"}
@@ -813,7 +810,7 @@ OmegaProfile Reader::ReadOmegaProfile(const YAML::Node& node, const std::string&
       Fail(entry.key_node, m.Path(entry.key),
            fmt::format("key '{}' does not belong to an omega_profile of type {} (expected one "
                        "of: {})",
-                       entry.key, ramp ? "smooth_ramp" : "table", JoinKeys(allowed)));
+                       entry.key, NameOf(profile.type), JoinKeys(allowed)));
     }
   }
   if (ramp) {
@@ -908,9 +905,7 @@ RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) c
     step.offset = ReadVector<3>(kind->value, kind_path);
   } else if (kind->key == "hinge") {
     step.kind = RootStep::Kind::hinge;
-    step.hinge = ReadEnum<HingeAxis>(
-        kind->value, kind_path,
-        {{"flap", HingeAxis::flap}, {"lag", HingeAxis::lag}, {"pitch", HingeAxis::pitch}});
+    step.hinge = ReadEnum<HingeAxis>(kind->value, kind_path);
     if (const YAML::Node* n = m.Find("stiffness")) {
       step.stiffness = ReadNumber(*n, m.Path("stiffness"), Bound::non_negative);
     }
@@ -922,9 +917,7 @@ RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) c
     }
   } else if (kind->key == "rotate") {
     step.kind = RootStep::Kind::rotate;
-    step.rotate = ReadEnum<RotateAxis>(
-        kind->value, kind_path,
-        {{"pitch", RotateAxis::pitch}, {"cone", RotateAxis::cone}, {"sweep", RotateAxis::sweep}});
+    step.rotate = ReadEnum<RotateAxis>(kind->value, kind_path);
     step.angle_deg = ReadNumber(m.Required("angle_deg"), m.Path("angle_deg"), Bound::any);
   } else {
     step.kind = RootStep::Kind::rigid_body;
@@ -959,9 +952,7 @@ ForceElementSpec Reader::ReadForceElement(const YAML::Node& node, const std::str
   f.key_path = path;
   f.name = path;
   if (const YAML::Node* n = m.Find("name")) f.name = ReadText(*n, m.Path("name"));
-  f.type = ReadEnum<ForceElementSpec::Type>(m.Required("type"), m.Path("type"),
-                                            {{"spring_damper", ForceElementSpec::Type::spring_damper},
-                                             {"bushing", ForceElementSpec::Type::bushing}});
+  f.type = ReadEnum<ForceElementSpec::Type>(m.Required("type"), m.Path("type"));
   const bool spring = f.type == ForceElementSpec::Type::spring_damper;
   const std::vector<std::string_view> allowed =
       spring ? std::vector<std::string_view>{"name", "type", "from", "to", "stiffness", "damping",
@@ -972,7 +963,7 @@ ForceElementSpec Reader::ReadForceElement(const YAML::Node& node, const std::str
       Fail(entry.key_node, m.Path(entry.key),
            fmt::format("key '{}' does not belong to a force element of type {} (expected one of: "
                        "{})",
-                       entry.key, spring ? "spring_damper" : "bushing", JoinKeys(allowed)));
+                       entry.key, NameOf(f.type), JoinKeys(allowed)));
     }
   }
   f.from = ReadMarker(m.Required("from"), m.Path("from"), root);
@@ -1491,11 +1482,7 @@ TimeFunction Reader::ReadTimeFunction(const YAML::Node& node, const std::string&
   const Map m(*this, node, path, kTimeFunctionKeys,
               "a time function (a map with the key type and start, duration or points)");
   TimeFunction f;
-  f.type = ReadEnum<TimeFunction::Type>(m.Required("type"), m.Path("type"),
-                                        {{"constant", TimeFunction::Type::constant},
-                                         {"step", TimeFunction::Type::step},
-                                         {"pulse", TimeFunction::Type::pulse},
-                                         {"table", TimeFunction::Type::table}});
+  f.type = ReadEnum<TimeFunction::Type>(m.Required("type"), m.Path("type"));
   std::vector<std::string_view> allowed = {"type"};
   if (f.type == TimeFunction::Type::step) allowed = {"type", "start"};
   if (f.type == TimeFunction::Type::pulse) allowed = {"type", "start", "duration"};
@@ -1543,11 +1530,7 @@ StructuralDampingSpec Reader::ReadStructuralDamping(const YAML::Node& node,
   const Map m(*this, node, path, kStructuralDampingKeys,
               "a map with the keys type and beta (stiffness_proportional) or ratios (modal)");
   StructuralDampingSpec d;
-  d.type = ReadEnum<StructuralDampingSpec::Type>(
-      m.Required("type"), m.Path("type"),
-      {{"none", StructuralDampingSpec::Type::none},
-       {"stiffness_proportional", StructuralDampingSpec::Type::stiffness_proportional},
-       {"modal", StructuralDampingSpec::Type::modal}});
+  d.type = ReadEnum<StructuralDampingSpec::Type>(m.Required("type"), m.Path("type"));
   std::vector<std::string_view> allowed = {"type"};
   if (d.type == StructuralDampingSpec::Type::stiffness_proportional) allowed = {"type", "beta"};
   if (d.type == StructuralDampingSpec::Type::modal) allowed = {"type", "ratios"};
@@ -1582,10 +1565,7 @@ ModelOptions Reader::ReadModel(const YAML::Node& node, const std::string& path) 
               "a map with the keys shape_functions, geometric_stiffness, structural_damping");
   ModelOptions model;
   if (const YAML::Node* n = m.Find("shape_functions")) {
-    model.shape_functions =
-        ReadEnum<ShapeFunctions>(*n, m.Path("shape_functions"),
-                                 {{"complemented", ShapeFunctions::complemented},
-                                  {"translational", ShapeFunctions::translational}});
+    model.shape_functions = ReadEnum<ShapeFunctions>(*n, m.Path("shape_functions"));
   }
   if (const YAML::Node* n = m.Find("geometric_stiffness")) {
     model.geometric_stiffness = ReadBool(*n, m.Path("geometric_stiffness"));

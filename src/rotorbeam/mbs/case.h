@@ -3,11 +3,13 @@
 // Units are SI; angles are kept in degrees exactly as entered (keys ending in _deg).
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "rotorbeam/ffr/shape_function_choice.h"
+#include "rotorbeam/math/enum_names.h"
 #include "rotorbeam/section/section_station.h"
 
 namespace rotorbeam {
@@ -21,6 +23,12 @@ struct OmegaProfile {
   std::vector<std::pair<double, double>> table;  ///< (t [s], omega [rad/s]) for Type::table
 };
 
+template <>
+struct NameTable<OmegaProfile::Type> {  // constant: no omega_profile
+  static constexpr std::array<EnumName<OmegaProfile::Type>, 2> names = {
+      {{OmegaProfile::Type::smooth_ramp, "smooth_ramp"}, {OmegaProfile::Type::table, "table"}}};
+};
+
 struct Rotor {
   double omega = 0.0;  ///< [rad/s] default speed for equilibrium/modes/simulate
   int blades = 1;
@@ -30,6 +38,17 @@ struct Rotor {
 
 enum class HingeAxis { flap, lag, pitch };     ///< revolute about current y, z, x
 enum class RotateAxis { pitch, cone, sweep };  ///< rigid rotation (docs/case-file.md signs)
+
+template <>
+struct NameTable<HingeAxis> {
+  static constexpr std::array<EnumName<HingeAxis>, 3> names = {
+      {{HingeAxis::flap, "flap"}, {HingeAxis::lag, "lag"}, {HingeAxis::pitch, "pitch"}}};
+};
+template <>
+struct NameTable<RotateAxis> {
+  static constexpr std::array<EnumName<RotateAxis>, 3> names = {
+      {{RotateAxis::pitch, "pitch"}, {RotateAxis::cone, "cone"}, {RotateAxis::sweep, "sweep"}}};
+};
 
 struct RigidBodySpec {
   double mass = 0.0;                                   ///< [kg]
@@ -74,6 +93,15 @@ struct TimeFunction {
   std::vector<std::pair<double, double>> table;  ///< (t [s], factor), linear, held outside
 };
 
+template <>
+struct NameTable<TimeFunction::Type> {
+  static constexpr std::array<EnumName<TimeFunction::Type>, 4> names = {
+      {{TimeFunction::Type::constant, "constant"},
+       {TimeFunction::Type::step, "step"},
+       {TimeFunction::Type::pulse, "pulse"},
+       {TimeFunction::Type::table, "table"}}};
+};
+
 /// An external force and moment at a station of the blade (paper eq. 16), FFR components.
 struct ExternalLoad {
   double s = 0.0;  ///< [m] arc length
@@ -101,6 +129,14 @@ struct StructuralDampingSpec {
   Type type = Type::none;
   double beta = 0.0;           ///< [s] stiffness_proportional: D_ff = beta K_ff(0)
   std::vector<double> ratios;  ///< modal: damping ratios of the lowest clamped modes at rest
+};
+
+template <>
+struct NameTable<StructuralDampingSpec::Type> {
+  static constexpr std::array<EnumName<StructuralDampingSpec::Type>, 3> names = {
+      {{StructuralDampingSpec::Type::none, "none"},
+       {StructuralDampingSpec::Type::stiffness_proportional, "stiffness_proportional"},
+       {StructuralDampingSpec::Type::modal, "modal"}}};
 };
 
 struct ModelOptions {
@@ -145,6 +181,13 @@ struct ForceElementSpec {
   // bushing: (translation, rotation) of `to` relative to `from`, in `from`'s frame
   Eigen::Matrix<double, 6, 1> stiffness = Eigen::Matrix<double, 6, 1>::Zero();  ///< N/m, N m/rad
   Eigen::Matrix<double, 6, 1> damping6 = Eigen::Matrix<double, 6, 1>::Zero();   ///< N s/m, N m s/rad
+};
+
+template <>
+struct NameTable<ForceElementSpec::Type> {
+  static constexpr std::array<EnumName<ForceElementSpec::Type>, 2> names = {
+      {{ForceElementSpec::Type::spring_damper, "spring_damper"},
+       {ForceElementSpec::Type::bushing, "bushing"}}};
 };
 
 struct Case {

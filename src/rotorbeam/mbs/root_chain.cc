@@ -30,11 +30,10 @@ RootChain MakeRootChain(const std::vector<RootStep>& root) {
       case RootStep::Kind::hinge: {
         // The same signs as the rigid rotations: flap tip up (-y), lag tip aft (-z), pitch
         // leading edge up (+x).
-        static const char* kNames[] = {"flap", "lag", "pitch"};
         const int k = static_cast<int>(step.hinge);
         ChainHinge h;
-        h.name = kNames[k];
-        if (++count[k] > 1) h.name = fmt::format("{}_{}", kNames[k], count[k]);
+        h.name = NameOf(step.hinge);
+        if (++count[k] > 1) h.name = fmt::format("{}_{}", NameOf(step.hinge), count[k]);
         h.key_path = path;
         h.axis = step.hinge == HingeAxis::flap  ? Eigen::Vector3d(0, -1, 0)
                  : step.hinge == HingeAxis::lag ? Eigen::Vector3d(0, 0, -1)

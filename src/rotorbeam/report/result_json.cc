@@ -23,10 +23,11 @@ nlohmann::json ToJson(const EquilibriumSummary& s) {
   for (const ForceElementReport& f : s.force_elements) {
     const std::vector<double> e(f.deflection.begin(), f.deflection.end()),
         load(f.load.begin(), f.load.end());
+    const std::string type(NameOf(f.type));
     if (f.type == ForceElementSpec::Type::spring_damper) {
-      elements[f.name] = {{"type", "spring_damper"}, {"elongation", e[0]}, {"force", load[0]}};
+      elements[f.name] = {{"type", type}, {"elongation", e[0]}, {"force", load[0]}};
     } else {
-      elements[f.name] = {{"type", "bushing"}, {"deflection", e}, {"load", load}};
+      elements[f.name] = {{"type", type}, {"deflection", e}, {"load", load}};
     }
   }
   return {{"omega", s.omega},

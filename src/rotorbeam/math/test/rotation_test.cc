@@ -46,8 +46,8 @@ TEST(Rotation, RotationVectorOfAnyAngleInvertsRodrigues) {
               1e-9 * std::max(angle, 1e-7))
         << angle;
   }
-  for (const Eigen::Vector3d a : {axis, Eigen::Vector3d(Eigen::Vector3d::UnitX()),
-                                  Eigen::Vector3d(Eigen::Vector3d::UnitZ())}) {
+  const Eigen::Vector3d axes[] = {axis, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()};
+  for (const Eigen::Vector3d& a : axes) {
     const Eigen::Matrix3d R = RotationFromVector<double>(Eigen::Vector3d(M_PI * a));
     const Eigen::Vector3d theta = RotationVectorOfAnyAngle<double>(R);
     EXPECT_NEAR(theta.norm(), M_PI, 1e-12);
