@@ -123,6 +123,33 @@ TEST(Cantilever, StaticTipDeflectionsMatchBeamTheory) {
   }
 }
 
+// A spring from the hub to the tip section at the chordwise offset a (a marker on the blade),
+// along the shaft, and a flap force P at the tip's axis: with the tip's flap stiffness
+// K_w = 3 EI / L^3 and torsion stiffness K_phi = GJ / L, the spring's force F_s = -k (w + a
+// phi) gives w = (P + F_s) / K_w, phi = a F_s / K_phi, so that
+// F_s = -(k P / K_w) / (1 + k / K_w + k a^2 / K_phi). Small loads (w / L ~ 1e-6): the linear
+// theory to 1e-6; the tip load makes cubic elements exact for bending, linear twist exact.
+TEST(Cantilever, TipSpringOffTheAxisTakesItsShareOfTheLoad) {
+  const testing::UniformBeam b = Slender(8);
+  Case c = testing::UniformBeamCase(b);
+  const double k = 4.0e3, a = 0.05, P = 0.02;
+  ForceElementSpec spring;
+  spring.from = testing::AtFrame(-1, Eigen::Vector3d(b.length, a, -1.0));
+  spring.to = testing::OnBlade(b.length, a, 0.0);
+  spring.elastic.coefficient = k;
+  c.force_elements = {spring};
+  Model m = BuildModel(c);
+  AddPointLoad(&m, b.length, Eigen::Vector3d(0, 0, P), Eigen::Vector3d::Zero());
+  const EquilibriumResult eq = SolveEquilibrium(m, 0.0);
+  ASSERT_TRUE(eq.converged) << eq.message;
+  const double K_w = 3 * b.EI_flap / std::pow(b.length, 3), K_phi = b.GJ / b.length;
+  const double F_s = -(k * P / K_w) / (1 + k / K_w + k * a * a / K_phi);
+  const double w = (P + F_s) / K_w, phi = a * F_s / K_phi;
+  EXPECT_NEAR(TipDisplacement(m, eq.q)(2), w, 1e-6 * std::abs(w));
+  EXPECT_NEAR(TipElasticTwist(m, eq.q), phi, 1e-6 * std::abs(phi));
+  EXPECT_GT(std::abs(F_s), 0.1 * P);  // the spring carries a real share
+}
+
 // Rotating uniform cantilever, hub radius 0: lambda = Omega sqrt(m L^4/EI). With L = 1,
 // m = 1, EI_flap = 1 the nondimensional values are rad/s. 20 elements: discretization error
 // ~1e-6 for mode 3; the table is rounded to 5e-5; tolerance 1e-4 relative (about 2x both).

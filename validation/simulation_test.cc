@@ -90,13 +90,13 @@ void AddForceElementSprings(Case* c) {
   c->root[3].name = "cuff";
   c->root[5].name = "horn";
   ForceElementSpec link;
-  link.from = {-1, Eigen::Vector3d(0.3, 0.1, -0.2)};
-  link.to = {5, Eigen::Vector3d(0.0, 0.1, 0.0)};
+  link.from = testing::AtFrame(-1, Eigen::Vector3d(0.3, 0.1, -0.2));
+  link.to = testing::AtFrame(5, Eigen::Vector3d(0.0, 0.1, 0.0));
   link.elastic.table = {{-1e-3, -2.0e3}, {0.0, 0.0}, {1e-3, 3.0e3}, {2e-3, 8.0e3}};
   ForceElementSpec bushing;
   bushing.type = ForceElementSpec::Type::bushing;
-  bushing.from = {-1, Eigen::Vector3d(0.25, 0.01, 0.0)};
-  bushing.to = {3, Eigen::Vector3d::Zero()};
+  bushing.from = testing::AtFrame(-1, Eigen::Vector3d(0.25, 0.01, 0.0));
+  bushing.to = testing::AtFrame(3, Eigen::Vector3d::Zero());
   bushing.stiffness << 1e5, 2e5, 3e5, 2e3, 3e3, 4e3;
   c->force_elements = {link, bushing};
 }

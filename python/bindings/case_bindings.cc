@@ -100,8 +100,13 @@ py::dict RootStepDict(const RootStep& s) {
 }
 
 py::dict MarkerDict(const MarkerSpec& m, const std::vector<RootStep>& root) {
-  return py::dict(py::arg("body") = m.root_step < 0 ? std::string("hub") : root[m.root_step].name,
-                  py::arg("point") = List(m.point));
+  switch (m.body) {
+    case MarkerSpec::Body::hub: return py::dict(py::arg("body") = "hub", py::arg("point") = List(m.point));
+    case MarkerSpec::Body::chain:
+      return py::dict(py::arg("body") = root[m.root_step].name, py::arg("point") = List(m.point));
+    case MarkerSpec::Body::blade: break;
+  }
+  return py::dict(py::arg("body") = "blade", py::arg("s") = m.s, py::arg("offset") = List(m.offset));
 }
 
 py::dict ForceElementDict(const ForceElementSpec& f, const std::vector<RootStep>& root) {

@@ -50,11 +50,16 @@ def test_force_elements_equal_the_cli(cli, tmp_path):
         "name": "bearing", "type": "bushing",
         "from": {"body": "hub", "point": [0.3, 0, 0]}, "to": {"body": "cuff", "point": [0, 0, 0]},
         "stiffness": [1e7, 1e7, 1e7, 1e3, 2e4, 2e4]})
+    data["force_elements"].append({
+        "name": "tip_spring", "type": "spring_damper",
+        "from": {"body": "hub", "point": [6.45, 0.1, -1.0]},
+        "to": {"body": "blade", "s": 6.0, "offset": [0.1, 0.0]}, "stiffness": 1e3})
     eq = rotorbeam.equilibrium(rotorbeam.case_from_dict(data))
     path = tmp_path / "case.yaml"
     path.write_text(rotorbeam._case_text.to_yaml(data))
     expected = cli("equilibrium", path, tmp=tmp_path)["force_elements"]
-    assert set(eq.force_elements) == {"pitch_link", "lag_damper", "bearing"}
+    assert set(eq.force_elements) == {"pitch_link", "lag_damper", "bearing", "tip_spring"}
+    assert eq.force_elements["tip_spring"] == expected["tip_spring"]
     link = eq.force_elements["pitch_link"]
     assert link == expected["pitch_link"]
     assert link["type"] == "spring_damper" and link["force"] < 0  # compressed by the blade

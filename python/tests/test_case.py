@@ -165,4 +165,4 @@ def test_force_element_markers_are_checked_with_their_key_path():
     with pytest.raises(rotorbeam.InputError) as info:
         rotorbeam.case_from_dict(data)
     assert info.value.key_path == "force_elements[0].to.body"
-    assert "hub, cuff, horn" in str(info.value)
+    assert "hub, blade, cuff, horn" in str(info.value)

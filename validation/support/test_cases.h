@@ -130,6 +130,24 @@ inline RootStep Hinge(HingeAxis axis, double stiffness = 0.0, double damping = 0
   return h;
 }
 
+/// A force element's marker at `point` of the frame after root step `root_step` (-1: the hub).
+inline MarkerSpec AtFrame(int root_step, const Eigen::Vector3d& point) {
+  MarkerSpec m;
+  m.body = root_step < 0 ? MarkerSpec::Body::hub : MarkerSpec::Body::chain;
+  m.root_step = root_step;
+  m.point = point;
+  return m;
+}
+
+/// A marker on the blade section at arc length s, offset (xi, eta).
+inline MarkerSpec OnBlade(double s, double xi = 0.0, double eta = 0.0) {
+  MarkerSpec m;
+  m.body = MarkerSpec::Body::blade;
+  m.s = s;
+  m.offset = Eigen::Vector2d(xi, eta);
+  return m;
+}
+
 inline RootStep Offset(double x, double y = 0.0, double z = 0.0) {
   RootStep o;
   o.kind = RootStep::Kind::offset;

@@ -251,13 +251,32 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
     Dhh(j, j) += h.damping;
   }
 
-  // Force elements between the hub and the chain's frames, on the hinges that move them.
+  // Force elements, on the hinges that move their markers and the DOFs of the elements that
+  // blade markers are on (the clamped root node's rows into the root loads).
   for (const ForceElement& f : model.force_elements) {
-    const ForceElementLoads l = EvaluateForceElement(model.chain, f, b, bd, need_k);
-    rh.head(f.hinges) += l.Q;
+    const std::vector<ForceElementDof> dofs = ForceElementDofs(model, f);
+    const ForceElementLoads l =
+        EvaluateForceElement(model.chain, f, ForceElementVariables(model, f, z),
+                             ForceElementVariables(model, f, zd), need_k);
+    const int nv = static_cast<int>(dofs.size());
+    for (int a = 0; a < nv; ++a) (dofs[a].hinge ? rh(dofs[a].index) : r(dofs[a].index)) += l.Q(a);
     if (!need_k) continue;
-    Khh.topLeftCorner(f.hinges, f.hinges) += l.K;
-    Dhh.topLeftCorner(f.hinges, f.hinges) += l.D;
+    const auto row = [nf](const ForceElementDof& d) {
+      return d.hinge ? nf + d.index : Generalized(d.index);
+    };
+    for (int a = 0; a < nv; ++a) {
+      for (int c = 0; c < nv; ++c) {
+        const int i = row(dofs[a]), j = row(dofs[c]);
+        if (dofs[a].hinge && dofs[c].hinge) {  // the hinge block is dense, added at the end
+          Khh(dofs[a].index, dofs[c].index) += l.K(a, c);
+          Dhh(dofs[a].index, dofs[c].index) += l.D(a, c);
+          continue;
+        }
+        if (i < 0 || j < 0) continue;
+        if (l.K(a, c) != 0.0) tk.emplace_back(i, j, l.K(a, c));
+        if (need_dm && l.D(a, c) != 0.0) td.emplace_back(i, j, l.D(a, c));
+      }
+    }
   }
 
   Linearization lin;

@@ -74,7 +74,7 @@ BladeEnergy CalcBladeEnergy(const Model& model, const Eigen::VectorXd& z, const 
     E.springs += 0.5 * h.stiffness * (beta[j] - h.neutral) * (beta[j] - h.neutral);
   }
   for (const ForceElement& f : model.force_elements) {
-    E.springs += ForceElementEnergy(model.chain, f, beta);
+    E.springs += ForceElementEnergy(model.chain, f, ForceElementVariables(model, f, z));
   }
   return E;
 }

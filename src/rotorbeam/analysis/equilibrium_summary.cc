@@ -23,10 +23,10 @@ EquilibriumSummary Summarize(const Model& model, const EquilibriumResult& eq) {
   for (int j = 0; j < model.hinge_count(); ++j) {
     s.hinges_deg[model.chain.hinges[j].name + "_deg"] = WrapAngleDeg(eq.q(model.HingeIndex(j)));
   }
-  std::vector<double> beta(model.hinge_count()), rest(model.hinge_count(), 0.0);
-  for (int j = 0; j < model.hinge_count(); ++j) beta[j] = eq.q(model.HingeIndex(j));
   for (const ForceElement& f : model.force_elements) {
-    const ForceElementLoads l = EvaluateForceElement(model.chain, f, beta, rest, false);
+    const Eigen::VectorXd x = ForceElementVariables(model, f, eq.q);
+    const ForceElementLoads l =
+        EvaluateForceElement(model.chain, f, x, Eigen::VectorXd::Zero(x.size()), false);
     s.force_elements.push_back({f.name, f.type, l.e, l.sigma});
   }
   return s;

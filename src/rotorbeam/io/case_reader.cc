@@ -113,7 +113,7 @@ const Keys kMeshKeys = {"elements", "nodes_s"};
 const Keys kForceElementKeys = {"name",        "type",          "from",       "to",
                                 "stiffness",   "damping",       "force_table", "damping_table",
                                 "free_length"};
-const Keys kMarkerKeys = {"body", "point"};
+const Keys kMarkerKeys = {"body", "point", "s", "r", "r_R", "offset"};
 const Keys kModelKeys = {"shape_functions", "geometric_stiffness", "structural_damping"};
 const Keys kStructuralDampingKeys = {"type", "beta", "ratios"};
 
@@ -467,11 +467,13 @@ class Reader {
                                               const std::string& path) const;
   ModelOptions ReadModel(const YAML::Node& node, const std::string& path) const;
   std::vector<ForceElementSpec> ReadForceElements(const YAML::Node& node, const std::string& path,
-                                                  const std::vector<RootStep>& root) const;
+                                                  const std::vector<RootStep>& root,
+                                                  const AxisStations& axis) const;
   ForceElementSpec ReadForceElement(const YAML::Node& node, const std::string& path,
-                                    const std::vector<RootStep>& root) const;
+                                    const std::vector<RootStep>& root,
+                                    const AxisStations& axis) const;
   MarkerSpec ReadMarker(const YAML::Node& node, const std::string& path,
-                        const std::vector<RootStep>& root) const;
+                        const std::vector<RootStep>& root, const AxisStations& axis) const;
   std::vector<std::pair<double, double>> ReadForceTable(const YAML::Node& node,
                                                         const std::string& path,
                                                         std::string_view columns) const;
@@ -775,7 +777,12 @@ Case Reader::ReadCase(const std::string& yaml) const {
   if (const YAML::Node* root = top.Find("root")) c.root = ReadRoot(*root, top.Path("root"));
   c.blade = ReadBlade(top.Required("blade"), top.Path("blade"), c.root);
   if (const YAML::Node* f = top.Find("force_elements")) {
-    c.force_elements = ReadForceElements(*f, top.Path("force_elements"), c.root);
+    AxisStations axis;
+    for (std::size_t i = 1; i < c.blade.axis.size(); ++i) {
+      axis.length += (c.blade.axis[i].position - c.blade.axis[i - 1].position).norm();
+    }
+    axis.radial = MakeRadialAxis(c.root, c.blade.axis);
+    c.force_elements = ReadForceElements(*f, top.Path("force_elements"), c.root, axis);
   }
   if (const YAML::Node* model = top.Find("model")) c.model = ReadModel(*model, top.Path("model"));
   return c;
@@ -928,11 +935,12 @@ RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) c
 
 std::vector<ForceElementSpec> Reader::ReadForceElements(const YAML::Node& node,
                                                         const std::string& path,
-                                                        const std::vector<RootStep>& root) const {
+                                                        const std::vector<RootStep>& root,
+                                                        const AxisStations& axis) const {
   CheckList(node, path, 0, kMaxForceElements, "force elements");
   std::vector<ForceElementSpec> elements;
   for (std::size_t i = 0; i < node.size(); ++i) {
-    elements.push_back(ReadForceElement(node[i], Index(path, i), root));
+    elements.push_back(ReadForceElement(node[i], Index(path, i), root, axis));
     for (std::size_t k = 0; k < i; ++k) {
       if (elements[k].name == elements.back().name) {
         Fail(node[i]["name"], Member(Index(path, i), "name"),
@@ -945,7 +953,8 @@ std::vector<ForceElementSpec> Reader::ReadForceElements(const YAML::Node& node,
 }
 
 ForceElementSpec Reader::ReadForceElement(const YAML::Node& node, const std::string& path,
-                                          const std::vector<RootStep>& root) const {
+                                          const std::vector<RootStep>& root,
+                                          const AxisStations& axis) const {
   const Map m(*this, node, path, kForceElementKeys,
               "a force element (a map with the keys name, type, from, to and its properties)");
   ForceElementSpec f;
@@ -966,10 +975,18 @@ ForceElementSpec Reader::ReadForceElement(const YAML::Node& node, const std::str
                        entry.key, NameOf(f.type), JoinKeys(allowed)));
     }
   }
-  f.from = ReadMarker(m.Required("from"), m.Path("from"), root);
-  f.to = ReadMarker(m.Required("to"), m.Path("to"), root);
+  f.from = ReadMarker(m.Required("from"), m.Path("from"), root, axis);
+  f.to = ReadMarker(m.Required("to"), m.Path("to"), root, axis);
   const RootChain chain = MakeRootChain(root);
-  if (HingesUpTo(chain, f.from.root_step) == HingesUpTo(chain, f.to.root_step)) {
+  // The hinges that move a marker's body: those up to its root step, or all for the blade
+  // (whose elastic motion moves its markers apart from any other body's).
+  const auto moved_by = [&chain](const MarkerSpec& marker) {
+    return marker.body == MarkerSpec::Body::blade ? chain.hinge_count() + 1
+                                                  : HingesUpTo(chain, marker.root_step);
+  };
+  const bool both_on_blade =
+      f.from.body == MarkerSpec::Body::blade && f.to.body == MarkerSpec::Body::blade;
+  if (!both_on_blade && moved_by(f.from) == moved_by(f.to)) {
     Fail(m.Required("to"), m.Path("to"),
          "expected markers on two bodies that a hinge moves relative to each other: no hinge "
          "lies between from and to, so the element would do nothing");
@@ -999,52 +1016,62 @@ ForceElementSpec Reader::ReadForceElement(const YAML::Node& node, const std::str
          "expected a spring_damper with stiffness or force_table, damping or damping_table "
          "(or both)");
   }
-  const std::vector<double> zero(chain.hinges.size(), 0.0);
-  const auto at_zero = [&](const MarkerSpec& marker) {
-    const FramePose<double> pose = PoseAfterStep<double>(chain, marker.root_step, zero);
-    return Eigen::Vector3d(pose.p + pose.R * marker.point);
-  };
-  const double reference = (at_zero(f.to) - at_zero(f.from)).norm();
   if (const YAML::Node* n = m.Find("free_length")) {
     f.free_length_reference = n->IsScalar() && n->Scalar() == "reference";
     if (!f.free_length_reference) {
       f.free_length = ReadNumber(*n, m.Path("free_length"), Bound::positive);
     }
   }
-  if (!(reference > 1e-9)) {
-    Fail(m.Required("to"), m.Path("to"),
-         fmt::format("expected markers apart with every hinge at zero: a spring_damper acts "
-                     "along the line between them, but they are {:.3g} m apart",
-                     reference));
-  }
   return f;
 }
 
 MarkerSpec Reader::ReadMarker(const YAML::Node& node, const std::string& path,
-                              const std::vector<RootStep>& root) const {
-  const Map m(*this, node, path, kMarkerKeys, "a marker (a map with the keys body and point)");
+                              const std::vector<RootStep>& root, const AxisStations& axis) const {
+  const Map m(*this, node, path, kMarkerKeys,
+              "a marker (a map with the keys body and point, or body: blade with s (or r or "
+              "r_R) and offset)");
   const YAML::Node& body = m.Required("body");
   const std::string name = ReadText(body, m.Path("body"));
   MarkerSpec marker;
-  std::vector<std::string_view> names = {"hub"};
+  std::vector<std::string_view> names = {"hub", "blade"};
   for (std::size_t i = 0; i < root.size(); ++i) {
     if (root[i].name.empty()) continue;
     names.push_back(root[i].name);
-    if (root[i].name == name) marker.root_step = static_cast<int>(i);
+    if (root[i].name == name) {
+      marker.body = MarkerSpec::Body::chain;
+      marker.root_step = static_cast<int>(i);
+    }
   }
-  if (name == "blade" || name == "support") {
+  if (name == "blade") marker.body = MarkerSpec::Body::blade;
+  if (name == "support") {
     Fail(body, m.Path("body"),
-         fmt::format("markers on the {} are not supported in this version: expected hub or the "
-                     "name of a root step (the frame after it; here {})",
-                     name, JoinKeys(names)));
+         fmt::format("markers on the support are not supported in this version: expected one "
+                     "of {}",
+                     JoinKeys(names)));
   }
-  if (name != "hub" && marker.root_step < 0) {
+  if (name != "hub" && name != "blade" && marker.root_step < 0) {
     Fail(body, m.Path("body"),
-         fmt::format("expected hub or the name of a root step (the frame after it; here {}), "
-                     "got '{}'",
+         fmt::format("expected hub, blade or the name of a root step (the frame after it; here "
+                     "{}), got '{}'",
                      JoinKeys(names), Excerpt(name)));
   }
-  marker.point = ReadVector<3>(m.Required("point"), m.Path("point"));
+  const bool blade = marker.body == MarkerSpec::Body::blade;
+  const std::vector<std::string_view> allowed =
+      blade ? std::vector<std::string_view>{"body", "s", "r", "r_R", "offset"}
+            : std::vector<std::string_view>{"body", "point"};
+  for (const Map::Entry& entry : m.entries()) {
+    if (!Contains(allowed, entry.key)) {
+      Fail(entry.key_node, m.Path(entry.key),
+           fmt::format("key '{}' does not belong to a marker on {} (expected one of: {})",
+                       entry.key, blade ? "the blade" : "a rigid body", JoinKeys(allowed)));
+    }
+  }
+  if (!blade) {
+    marker.point = ReadVector<3>(m.Required("point"), m.Path("point"));
+    return marker;
+  }
+  marker.s = ReadStation(m, axis, kTipTol, true);
+  if (const YAML::Node* n = m.Find("offset")) marker.offset = ReadVector<2>(*n, m.Path("offset"));
   return marker;
 }
 

@@ -153,10 +153,14 @@ struct CaseInput {
 };
 
 /// A point fixed in a body (`force_elements[i].from`, `.to`): in the hub frame H, or in the
-/// frame after a named root step, in that frame's components.
+/// frame after a named root step, in that frame's components; or a point of a blade section.
 struct MarkerSpec {
-  int root_step = -1;  ///< the named root step; -1: the hub frame H
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< [m]
+  enum class Body { hub, chain, blade };
+  Body body = Body::hub;
+  int root_step = -1;  ///< Body::chain: the named root step
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< hub, chain: the point [m]
+  double s = 0.0;                                   ///< blade: arc length of the section [m]
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< blade: (xi, eta) in the section [m]
 };
 
 /// A force law of a spring_damper: linear (force = coefficient * x) or a piecewise-linear

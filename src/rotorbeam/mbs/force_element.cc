@@ -1,25 +1,44 @@
 #include "rotorbeam/mbs/force_element.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "rotorbeam/math/jet2.h"
+#include "rotorbeam/mbs/input_error.h"
 
 namespace rotorbeam {
 namespace {
 
 using Pair = Jet2<2>;  // derivatives in two directions: a gradient pair and one Hessian entry
 
+// A marker's point and frame in the blade's hub frame at the variables x; `q` the index in x
+// of its element's first DOF (blade markers).
 template <typename T>
-Vec3<T> MarkerPoint(const FramePose<T>& f, const MarkerSpec& m) {
-  return f.p + f.R * m.point.cast<T>();
+FramePose<T> MarkerPose(const RootChain& chain, const Marker& m, const std::vector<T>& beta,
+                        const T* x, int q) {
+  if (!m.on_blade()) {
+    const FramePose<T> f = PoseAfterStep<T>(chain, m.root_step, beta);
+    return {f.R, Vec3<T>(f.p + f.R * m.point.cast<T>())};
+  }
+  const FramePose<T> F = PoseAfterStep<T>(chain, static_cast<int>(chain.steps.size()) - 1, beta);
+  const Eigen::Map<const Vec16<T>> qe(x + q);
+  const Eigen::Matrix<T, 6, 1> r = m.S.cast<T>() * qe;
+  const Mat3<T> Rs = RotationFromVector<T>(Vec3<T>(r.template tail<3>())) * m.R_0.cast<T>();
+  const Vec3<T> u = m.X.cast<T>() + r.template head<3>() + Rs * m.c.cast<T>();
+  return {Mat3<T>(F.R * Rs), Vec3<T>(F.p + F.R * u)};
 }
 
-// e of the element (the header's definitions) into e[0..), its size returned.
+// e of the element (the header's definitions) at the variables x into e[0..), its size
+// returned.
 template <typename T>
-int Deflection(const RootChain& chain, const ForceElement& f, const std::vector<T>& beta, T* e) {
-  const FramePose<T> a = PoseAfterStep<T>(chain, f.from.root_step, beta);
-  const FramePose<T> b = PoseAfterStep<T>(chain, f.to.root_step, beta);
-  const Vec3<T> d = MarkerPoint(b, f.to) - MarkerPoint(a, f.from);
+int Deflection(const RootChain& chain, const ForceElement& f, const T* x, T* e) {
+  std::vector<T> beta(chain.hinges.size(), T(0.0));
+  for (int j = 0; j < f.hinges; ++j) beta[j] = x[j];
+  const int q_from = f.hinges, q_to = f.hinges + (f.from.on_blade() ? kElementDofs : 0);
+  const FramePose<T> a = MarkerPose<T>(chain, f.from, beta, x, q_from);
+  const FramePose<T> b = MarkerPose<T>(chain, f.to, beta, x, q_to);
+  const Vec3<T> d = b.p - a.p;
   using std::sqrt;
   if (f.type == ForceElementSpec::Type::spring_damper) {
     e[0] = sqrt(d.squaredNorm()) - T(f.free_length);
@@ -37,37 +56,37 @@ int Deflection(const RootChain& chain, const ForceElement& f, const std::vector<
 
 struct Derivatives {
   Eigen::VectorXd e;
-  Eigen::MatrixXd G;               // de/dbeta, size(e) x hinges
+  Eigen::MatrixXd G;               // de/dx, size(e) x variables
   std::vector<Eigen::MatrixXd> H;  // Hessian of each e_k (with `hessians`)
 };
 
-// One pass per pair i <= j of the element's hinges, seeded beta_i in direction 0 and beta_j in
-// direction 1: its e_k.g(0) is de_k/dbeta_i and its e_k.h(0, 1) the Hessian entry (i, j).
-// Without Hessians the passes i = j alone.
-Derivatives Differentiate(const RootChain& chain, const ForceElement& f,
-                          const std::vector<double>& beta, bool hessians) {
-  const int nu = f.hinges;
+// One pass per pair i <= j of the variables, seeded x_i in direction 0 and x_j in direction 1:
+// its e_k.g(0) is de_k/dx_i and its e_k.h(0, 1) the Hessian entry (i, j). Without Hessians
+// the passes i = j alone.
+Derivatives Differentiate(const RootChain& chain, const ForceElement& f, const Eigen::VectorXd& x,
+                          bool hessians) {
+  const int n = f.variable_count();
   double values[6];
-  const int m = Deflection<double>(chain, f, beta, values);
+  const int m = Deflection<double>(chain, f, x.data(), values);
   Derivatives out;
   out.e = Eigen::Map<const Eigen::VectorXd>(values, m);
-  out.G.resize(m, nu);
-  if (hessians) out.H.assign(m, Eigen::MatrixXd(nu, nu));
+  out.G.resize(m, n);
+  if (hessians) out.H.assign(m, Eigen::MatrixXd(n, n));
   Pair e[6];
-  std::vector<Pair> b(beta.begin(), beta.end());
-  for (int i = 0; i < nu; ++i) {
-    for (int j = i; j < (hessians ? nu : i + 1); ++j) {
-      b[i].g(0) = 1;
-      b[j].g(1) += 1;
-      Deflection<Pair>(chain, f, b, e);
+  std::vector<Pair> v(x.data(), x.data() + n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < (hessians ? n : i + 1); ++j) {
+      v[i].g(0) = 1;
+      v[j].g(1) += 1;
+      Deflection<Pair>(chain, f, v.data(), e);
       for (int k = 0; k < m; ++k) {
         if (j == i) out.G(k, i) = e[k].g(0);
         if (!hessians) continue;
         out.H[k](i, j) = e[k].h(0, 1);
         out.H[k](j, i) = e[k].h(0, 1);
       }
-      b[i].g.setZero();
-      b[j].g.setZero();
+      v[i].g.setZero();
+      v[j].g.setZero();
     }
   }
   return out;
@@ -75,22 +94,35 @@ Derivatives Differentiate(const RootChain& chain, const ForceElement& f,
 
 }  // namespace
 
-ForceElement MakeForceElement(const ForceElementSpec& spec, const RootChain& chain) {
+ForceElement MakeForceElement(const ForceElementSpec& spec, const RootChain& chain,
+                              const Marker& from, const Marker& to, const std::string& source) {
   ForceElement f;
   f.type = spec.type;
   f.name = spec.name;
   f.key_path = spec.key_path;
-  f.from = spec.from;
-  f.to = spec.to;
-  f.hinges = std::max(HingesUpTo(chain, spec.from.root_step), HingesUpTo(chain, spec.to.root_step));
+  f.from = from;
+  f.to = to;
+  const auto moved_by = [&chain](const Marker& m) {
+    return m.on_blade() ? chain.hinge_count() : HingesUpTo(chain, m.root_step);
+  };
+  f.hinges = std::max(moved_by(from), moved_by(to));
   f.elastic = ForceLaw(spec.elastic);
   f.damping = ForceLaw(spec.damping);
   f.stiffness = spec.stiffness;
   f.damping6 = spec.damping6;
   const std::vector<double> zero(chain.hinges.size(), 0.0);
-  const FramePose<double> a = PoseAfterStep<double>(chain, spec.from.root_step, zero);
-  const FramePose<double> b = PoseAfterStep<double>(chain, spec.to.root_step, zero);
-  const Eigen::Vector3d d = MarkerPoint(b, spec.to) - MarkerPoint(a, spec.from);
+  const Eigen::VectorXd x = Eigen::VectorXd::Zero(f.variable_count());
+  const FramePose<double> a = MarkerPose<double>(chain, from, zero, x.data(), f.hinges);
+  const FramePose<double> b =
+      MarkerPose<double>(chain, to, zero, x.data(), f.hinges + (from.on_blade() ? kElementDofs : 0));
+  const Eigen::Vector3d d = b.p - a.p;
+  if (spec.type == ForceElementSpec::Type::spring_damper && !(d.norm() > 1e-9)) {
+    throw InputError(source, spec.key_path + ".to",
+                     fmt::format("expected markers apart with every hinge at zero and the blade "
+                                 "undeformed: a spring_damper acts along the line between them, "
+                                 "but they are {:.3g} m apart",
+                                 d.norm()));
+  }
   f.free_length = spec.free_length_reference ? d.norm() : spec.free_length;
   f.d_0 = a.R.transpose() * d;
   f.R_0 = a.R.transpose() * b.R;
@@ -98,14 +130,13 @@ ForceElement MakeForceElement(const ForceElementSpec& spec, const RootChain& cha
 }
 
 ForceElementLoads EvaluateForceElement(const RootChain& chain, const ForceElement& f,
-                                       const std::vector<double>& beta,
-                                       const std::vector<double>& beta_d, bool jacobians) {
-  const int nu = f.hinges;
-  const Derivatives d = Differentiate(chain, f, beta, jacobians);
-  const Eigen::VectorXd rates = Eigen::Map<const Eigen::VectorXd>(beta_d.data(), nu);
+                                       const Eigen::VectorXd& x, const Eigen::VectorXd& x_d,
+                                       bool jacobians) {
+  const int n = f.variable_count();
+  const Derivatives d = Differentiate(chain, f, x, jacobians);
   ForceElementLoads out;
   out.e = d.e;
-  out.e_rate = d.G * rates;
+  out.e_rate = d.G * x_d;
   const int m = static_cast<int>(d.e.size());
   Eigen::VectorXd slope_e(m), slope_rate(m);  // the diagonal d sigma/de, d sigma/de'
   out.sigma.resize(m);
@@ -120,8 +151,8 @@ ForceElementLoads EvaluateForceElement(const RootChain& chain, const ForceElemen
   }
   out.Q = d.G.transpose() * out.sigma;
   if (!jacobians) return out;
-  Eigen::MatrixXd E(m, nu);
-  for (int k = 0; k < m; ++k) E.row(k) = (d.H[k] * rates).transpose();
+  Eigen::MatrixXd E(m, n);
+  for (int k = 0; k < m; ++k) E.row(k) = (d.H[k] * x_d).transpose();
   out.K = d.G.transpose() * (slope_e.asDiagonal() * d.G + slope_rate.asDiagonal() * E);
   for (int k = 0; k < m; ++k) out.K += out.sigma(k) * d.H[k];
   out.D = d.G.transpose() * slope_rate.asDiagonal() * d.G;
@@ -129,9 +160,9 @@ ForceElementLoads EvaluateForceElement(const RootChain& chain, const ForceElemen
 }
 
 double ForceElementEnergy(const RootChain& chain, const ForceElement& f,
-                          const std::vector<double>& beta) {
+                          const Eigen::VectorXd& x) {
   double e[6];
-  const int m = Deflection<double>(chain, f, beta, e);
+  const int m = Deflection<double>(chain, f, x.data(), e);
   if (f.type == ForceElementSpec::Type::spring_damper) return f.elastic.Energy(e[0]);
   double sum = 0.0;
   for (int k = 0; k < m; ++k) sum += 0.5 * f.stiffness(k) * e[k] * e[k];

@@ -102,9 +102,6 @@ Model BuildModel(const Case& c) {
   const ZeroAnglePose pose = PoseAtZeroAngles(m.chain);
   m.R_HF = pose.R;
   m.p_HF = pose.p;
-  for (const ForceElementSpec& f : c.force_elements) {
-    m.force_elements.push_back(MakeForceElement(f, m.chain));
-  }
 
   const Polyline axis(c.blade.axis);
   const SectionTable table(c.blade.sections);
@@ -143,9 +140,56 @@ Model BuildModel(const Case& c) {
     m.blade_mass += pm.mass;
   }
   for (BeamElement& el : m.elements) FinalizeElement(&el);
+  // Force elements, their blade markers at the section point of their station.
+  const auto marker = [&](const MarkerSpec& spec) {
+    Marker mk;
+    mk.body = spec.body;
+    mk.root_step = spec.root_step;
+    mk.point = spec.point;
+    if (!mk.on_blade()) return mk;
+    size_t e = 0;
+    while (e + 1 < m.elements.size() && spec.s > m.elements[e].s1) ++e;
+    const BeamElement& el = m.elements[e];
+    const double x = std::clamp((spec.s - el.s0) / el.L, 0.0, 1.0);
+    const double beta = axis.Twist(el.s0) + x * (axis.Twist(el.s1) - axis.Twist(el.s0));
+    mk.element = static_cast<int>(e);
+    mk.X = el.X_A + x * el.L * el.E.col(0);
+    mk.R_0 = MakeSectionPoint(SectionStation{}, x, 1.0, mk.X, el.E, beta - el.twist_mid).R0;
+    mk.S = ShapeFunctionsAt(el, x);
+    mk.c = Eigen::Vector3d(0.0, spec.offset(0), spec.offset(1));
+    return mk;
+  };
+  for (const ForceElementSpec& f : c.force_elements) {
+    m.force_elements.push_back(
+        MakeForceElement(f, m.chain, marker(f.from), marker(f.to), c.source));
+  }
   for (const ExternalLoad& l : c.blade.loads) AddPointLoad(&m, l.s, l.force, l.moment, l.time);
   m.D_ff = AssembleStructuralDamping(m, c.source);
   return m;
+}
+
+std::vector<ForceElementDof> ForceElementDofs(const Model& model, const ForceElement& f) {
+  std::vector<ForceElementDof> dofs;
+  for (int j = 0; j < f.hinges; ++j) dofs.push_back({true, j});
+  for (const Marker* mk : {&f.from, &f.to}) {
+    if (!mk->on_blade()) continue;
+    for (int i = 0; i < kElementDofs; ++i) {
+      dofs.push_back({false, Model::ElementOffset(mk->element) + i});
+    }
+  }
+  return dofs;
+}
+
+Eigen::VectorXd ForceElementVariables(const Model& model, const ForceElement& f,
+                                      const Eigen::VectorXd& z) {
+  const std::vector<ForceElementDof> dofs = ForceElementDofs(model, f);
+  Eigen::VectorXd x(dofs.size());
+  for (size_t k = 0; k < dofs.size(); ++k) {
+    const ForceElementDof& d = dofs[k];
+    const int i = d.hinge ? model.HingeIndex(d.index) : d.index - kNodeDofs;
+    x(k) = i >= 0 ? z(i) : 0.0;
+  }
+  return x;
 }
 
 void AddPointLoad(Model* model, double s, const Eigen::Vector3d& force,

@@ -35,7 +35,7 @@ struct Model {
   Rotor rotor;
   ModelOptions options;
   RootChain chain;
-  std::vector<ForceElement> force_elements;  ///< between the hub and the chain's frames
+  std::vector<ForceElement> force_elements;  ///< between the hub, the chain's frames, the blade
   /// Pose of the FFR (blade root frame) in the hub frame H with all hinge angles zero: R_HF
   /// maps FFR components to H.
   Eigen::Matrix3d R_HF = Eigen::Matrix3d::Identity();
@@ -62,6 +62,19 @@ struct Model {
   /// Full index of node i's first DOF.
   static int NodeOffset(int i) { return 10 * i; }
 };
+
+/// A variable of a force element (ForceElement::variable_count) in the blade's coordinates:
+/// hinge `index`, or the full blade DOF `index` (which may be one of the clamped root node's).
+struct ForceElementDof {
+  bool hinge = true;
+  int index = 0;
+};
+std::vector<ForceElementDof> ForceElementDofs(const Model& model, const ForceElement& f);
+
+/// The element's variables at the blade's generalized coordinates z (or their rates):
+/// the clamped root node's DOFs are zero.
+Eigen::VectorXd ForceElementVariables(const Model& model, const ForceElement& f,
+                                      const Eigen::VectorXd& z);
 
 /// Discretizes the case: nodes at every property jump and axis vertex (inserted, or the
 /// nearest mesh node moved there), elements with their section points and point masses.

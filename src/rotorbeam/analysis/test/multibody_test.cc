@@ -152,7 +152,8 @@ TEST(Multibody, JacobiansMatchCentralDifferencesWithOneTwoFourAndSixHinges) {
 
 // The articulated blade with force elements: a pitch link with tables from the hub to the
 // pitch horn, a bushing from the hub to the frame after the lag hinge, a linear
-// spring_damper between that frame and the horn; tolerances as above.
+// spring_damper between that frame and the horn, and two on blade sections; tolerances as
+// above.
 TEST(Multibody, JacobiansMatchCentralDifferencesWithForceElements) {
   Case c = testing::ArticulatedBladeCase();
   ASSERT_EQ(c.root[3].kind, RootStep::Kind::hinge);
@@ -160,24 +161,40 @@ TEST(Multibody, JacobiansMatchCentralDifferencesWithForceElements) {
   c.root[3].name = "cuff";
   c.root[5].name = "horn";
   ForceElementSpec link;
-  link.from = {-1, Eigen::Vector3d(0.3, 0.1, -0.2)};
-  link.to = {5, Eigen::Vector3d(0.0, 0.1, 0.0)};
+  link.from = testing::AtFrame(-1, Eigen::Vector3d(0.3, 0.1, -0.2));
+  link.to = testing::AtFrame(5, Eigen::Vector3d(0.0, 0.1, 0.0));
   link.elastic.table = {{-0.01, -2.0e4}, {0.0, 0.0}, {0.01, 5.0e4}};
   link.damping.table = {{-1.0, -300.0}, {0.0, 0.0}, {1.0, 100.0}};
   ForceElementSpec bushing;
   bushing.type = ForceElementSpec::Type::bushing;
-  bushing.from = {-1, Eigen::Vector3d(0.25, 0.0, 0.0)};
-  bushing.to = {3, Eigen::Vector3d::Zero()};
+  bushing.from = testing::AtFrame(-1, Eigen::Vector3d(0.25, 0.0, 0.0));
+  bushing.to = testing::AtFrame(3, Eigen::Vector3d::Zero());
   bushing.stiffness << 1e5, 2e5, 3e5, 2e3, 3e3, 4e3;
   bushing.damping6 << 10.0, 20.0, 30.0, 5.0, 6.0, 7.0;
   ForceElementSpec damper;
-  damper.from = {3, Eigen::Vector3d(0.02, -0.05, 0.0)};
-  damper.to = {5, Eigen::Vector3d(0.1, -0.08, 0.01)};
+  damper.from = testing::AtFrame(3, Eigen::Vector3d(0.02, -0.05, 0.0));
+  damper.to = testing::AtFrame(5, Eigen::Vector3d(0.1, -0.08, 0.01));
   damper.elastic.coefficient = 3e4;
   damper.damping.coefficient = 200.0;
-  c.force_elements = {link, bushing, damper};
+  // on the blade (its axis is 2 m long, twisted and bent): a spring_damper from the hub to a
+  // section point at 1.2 m, a bushing from the horn to the section at 0.4 m, both off the axis
+  ForceElementSpec tip;
+  tip.from = testing::AtFrame(-1, Eigen::Vector3d(1.2, 0.3, -0.5));
+  tip.to = testing::OnBlade(1.2, 0.05, -0.02);
+  tip.elastic.coefficient = 2e4;
+  tip.damping.coefficient = 50.0;
+  tip.free_length_reference = false;
+  tip.free_length = 0.5;
+  ForceElementSpec root_bearing;
+  root_bearing.type = ForceElementSpec::Type::bushing;
+  root_bearing.from = testing::AtFrame(5, Eigen::Vector3d(0.1, 0.0, 0.0));
+  root_bearing.to = testing::OnBlade(0.4, -0.03, 0.01);
+  root_bearing.stiffness << 1e5, 2e5, 3e5, 2e3, 3e3, 4e3;
+  root_bearing.damping6 << 10.0, 20.0, 30.0, 5.0, 6.0, 7.0;
+  c.force_elements = {link, bushing, damper, tip, root_bearing};
   const MovingState s = SomeMovingState(c);
-  ASSERT_EQ(s.model.force_elements.size(), 3u);
+  ASSERT_EQ(s.model.force_elements.size(), 5u);
+  ASSERT_EQ(s.model.force_elements[3].variable_count(), 3 + 16);
   const Linearization lin = EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::all);
   const Eigen::VectorXd r0 =
       EvaluateBlade(s.model, s.z, s.zd, s.zdd, s.drive, Jacobians::none).residual;
@@ -188,7 +205,7 @@ TEST(Multibody, JacobiansMatchCentralDifferencesWithForceElements) {
   const Eigen::VectorXd rb =
       EvaluateBlade(sb.model, s.z, s.zd, s.zdd, s.drive, Jacobians::none).residual;
   const int nf = s.model.flexible_dofs();
-  EXPECT_EQ((r0 - rb).head(nf).norm(), 0.0);
+  EXPECT_GT((r0 - rb).head(nf).norm(), 0.0);  // the blade markers' elements
   EXPECT_GT((r0 - rb).tail(3).norm(), 1e-3 * r0.tail(3).norm());
   // D by steps of 1e-4 here: the link's damping table is piecewise linear in the rates
   ExpectClose(lin.K, Differences(s, 0), 3, 1e-6, 1e-7, r0, "K");

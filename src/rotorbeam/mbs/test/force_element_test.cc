@@ -66,11 +66,24 @@ std::vector<RootStep> Chain() {
   return root;
 }
 
+// A hub or chain marker as the model builder resolves it.
+Marker Resolved(const MarkerSpec& spec) {
+  Marker m;
+  m.body = spec.body;
+  m.root_step = spec.root_step;
+  m.point = spec.point;
+  return m;
+}
+
+ForceElement Make(const ForceElementSpec& spec, const RootChain& chain) {
+  return MakeForceElement(spec, chain, Resolved(spec.from), Resolved(spec.to), "test");
+}
+
 ForceElementSpec PitchLink() {
   ForceElementSpec f;
   f.type = ForceElementSpec::Type::spring_damper;
-  f.from = {-1, Eigen::Vector3d(0.4, 0.12, -0.25)};
-  f.to = {6, Eigen::Vector3d(0.02, 0.12, 0.01)};
+  f.from = testing::AtFrame(-1, Eigen::Vector3d(0.4, 0.12, -0.25));
+  f.to = testing::AtFrame(6, Eigen::Vector3d(0.02, 0.12, 0.01));
   f.elastic = Table({{-0.02, -3.0e4}, {0.0, 0.0}, {0.05, 2.0e5}});
   f.damping = Table({{-1.0, -900.0}, {0.0, 0.0}, {0.3, 400.0}, {2.0, 700.0}});
   f.free_length_reference = false;
@@ -81,30 +94,33 @@ ForceElementSpec PitchLink() {
 ForceElementSpec Bushing() {
   ForceElementSpec f;
   f.type = ForceElementSpec::Type::bushing;
-  f.from = {1, Eigen::Vector3d(0.08, 0.0, 0.0)};
-  f.to = {4, Eigen::Vector3d(0.0, 0.01, 0.0)};
+  f.from = testing::AtFrame(1, Eigen::Vector3d(0.08, 0.0, 0.0));
+  f.to = testing::AtFrame(4, Eigen::Vector3d(0.0, 0.01, 0.0));
   f.stiffness << 1e6, 2e6, 3e6, 4e3, 5e3, 6e3;
   f.damping6 << 10.0, 20.0, 30.0, 0.4, 0.5, 0.6;
   return f;
 }
 
-const std::vector<double> kRates = {0.7, -1.1, 2.3};
+const Eigen::VectorXd kRates = (Eigen::VectorXd(3) << 0.7, -1.1, 2.3).finished();
 
-Eigen::VectorXd Q(const RootChain& chain, const ForceElement& f, const std::vector<double>& b,
-                  const std::vector<double>& bd) {
+Eigen::VectorXd Q(const RootChain& chain, const ForceElement& f, const Eigen::VectorXd& b,
+                  const Eigen::VectorXd& bd) {
   return EvaluateForceElement(chain, f, b, bd, false).Q;
 }
 
-// Central differences of g by beta (or its rates) at beta, kRates, step h.
-Eigen::MatrixXd Differences(const std::function<Eigen::VectorXd(const std::vector<double>&,
-                                                                 const std::vector<double>&)>& g,
-                            const std::vector<double>& beta, int n, bool by_rates, double h) {
-  Eigen::MatrixXd fd(g(beta, kRates).size(), n);
+using Function = std::function<Eigen::VectorXd(const Eigen::VectorXd&, const Eigen::VectorXd&)>;
+
+// Central differences of g by x (or its rates) at x and the rates kRates, step h.
+Eigen::MatrixXd Differences(const Function& g, const Eigen::VectorXd& x, bool by_rates,
+                            double h) {
+  const int n = static_cast<int>(x.size());
+  const Eigen::VectorXd rates = kRates.head(n);
+  Eigen::MatrixXd fd(g(x, rates).size(), n);
   for (int j = 0; j < n; ++j) {
-    std::vector<double> bp = beta, bm = beta, rp = kRates, rm = kRates;
-    (by_rates ? rp : bp)[j] += h;
-    (by_rates ? rm : bm)[j] -= h;
-    fd.col(j) = (g(bp, rp) - g(bm, rm)) / (2 * h);
+    Eigen::VectorXd xp = x, xm = x, rp = rates, rm = rates;
+    (by_rates ? rp : xp)(j) += h;
+    (by_rates ? rm : xm)(j) -= h;
+    fd.col(j) = (g(xp, rp) - g(xm, rm)) / (2 * h);
   }
   return fd;
 }
@@ -114,18 +130,20 @@ Eigen::MatrixXd Differences(const std::function<Eigen::VectorXd(const std::vecto
 // of 1e-4 in the rates, held to the round-off eps |Q| / h where that is larger), with no
 // table point between the differences' states;
 // without damping, Q against the gradient of the potential energy (the same errors).
-void ExpectConsistent(const ForceElementSpec& spec, const std::vector<double>& beta) {
+void ExpectConsistent(const ForceElementSpec& spec, const std::vector<double>& angles) {
   const RootChain chain = MakeRootChain(Chain());
-  const ForceElement f = MakeForceElement(spec, chain);
-  const ForceElementLoads l = EvaluateForceElement(chain, f, beta, kRates, true);
+  const ForceElement f = Make(spec, chain);
+  ASSERT_EQ(f.variable_count(), f.hinges);
+  const Eigen::VectorXd beta = Eigen::Map<const Eigen::VectorXd>(angles.data(), f.hinges);
+  const ForceElementLoads l = EvaluateForceElement(chain, f, beta, kRates.head(f.hinges), true);
   ASSERT_EQ(l.Q.size(), f.hinges);
-  const auto q = [&](const std::vector<double>& b, const std::vector<double>& bd) {
+  const auto q = [&](const Eigen::VectorXd& b, const Eigen::VectorXd& bd) {
     return Q(chain, f, b, bd);
   };
   const double h = 1e-6, h_rate = 1e-4;
   const double round_off = 10 * std::numeric_limits<double>::epsilon() * l.Q.norm() / h_rate;
-  EXPECT_LT((l.K - Differences(q, beta, f.hinges, false, h)).norm(), 1e-8 * l.K.norm());
-  EXPECT_LT((l.D - Differences(q, beta, f.hinges, true, h_rate)).norm(),
+  EXPECT_LT((l.K - Differences(q, beta, false, h)).norm(), 1e-8 * l.K.norm());
+  EXPECT_LT((l.D - Differences(q, beta, true, h_rate)).norm(),
             std::max(1e-8 * l.D.norm(), round_off));
   EXPECT_GT(l.D.norm(), 0.0);
   EXPECT_GT((l.K - l.K.transpose()).norm(), 0.0);  // the damper's e' term: not symmetric
@@ -133,13 +151,13 @@ void ExpectConsistent(const ForceElementSpec& spec, const std::vector<double>& b
   ForceElementSpec elastic = spec;
   elastic.damping = {};
   elastic.damping6.setZero();
-  const ForceElement fe = MakeForceElement(elastic, chain);
-  const auto energy = [&](const std::vector<double>& b, const std::vector<double>&) {
+  const ForceElement fe = Make(elastic, chain);
+  const auto energy = [&](const Eigen::VectorXd& b, const Eigen::VectorXd&) {
     return Eigen::VectorXd::Constant(1, ForceElementEnergy(chain, fe, b));
   };
-  const Eigen::VectorXd Qe = Q(chain, fe, beta, kRates);
-  EXPECT_LT((Qe - Differences(energy, beta, fe.hinges, false, h).transpose()).norm(), 1e-8 * Qe.norm());
-  const Eigen::MatrixXd Ke = EvaluateForceElement(chain, fe, beta, kRates, true).K;
+  const Eigen::VectorXd Qe = Q(chain, fe, beta, kRates.head(f.hinges));
+  EXPECT_LT((Qe - Differences(energy, beta, false, h).transpose()).norm(), 1e-8 * Qe.norm());
+  const Eigen::MatrixXd Ke = EvaluateForceElement(chain, fe, beta, kRates.head(f.hinges), true).K;
   EXPECT_LT((Ke - Ke.transpose()).norm(), 1e-12 * Ke.norm());  // a potential's Hessian
 }
 
@@ -160,11 +178,12 @@ TEST(ForceElement, BushingAboutThePitchAxisIsATorsionSpring) {
   pitch.name = "cuff";
   const RootChain chain = MakeRootChain({testing::Offset(0.3), pitch});
   ForceElementSpec spec = Bushing();
-  spec.from = {-1, Eigen::Vector3d(0.3, 0.0, 0.0)};
-  spec.to = {1, Eigen::Vector3d::Zero()};
-  const ForceElement f = MakeForceElement(spec, chain);
+  spec.from = testing::AtFrame(-1, Eigen::Vector3d(0.3, 0.0, 0.0));
+  spec.to = testing::AtFrame(1, Eigen::Vector3d::Zero());
+  const ForceElement f = Make(spec, chain);
   for (double theta : {0.6, 2.5}) {  // below and beyond 90 degrees
-    const ForceElementLoads l = EvaluateForceElement(chain, f, {theta}, {1.5}, true);
+    const ForceElementLoads l = EvaluateForceElement(chain, f, Eigen::VectorXd::Constant(1, theta),
+                                                     Eigen::VectorXd::Constant(1, 1.5), true);
     EXPECT_NEAR(l.Q(0), 4e3 * theta + 0.4 * 1.5, 1e-12 * 1e4);
     EXPECT_NEAR(l.K(0, 0), 4e3, 1e-9 * 4e3);
     EXPECT_NEAR(l.D(0, 0), 0.4, 1e-12);
@@ -177,8 +196,9 @@ TEST(ForceElement, ReferenceFreeLengthIsUnloadedAtZeroAngles) {
   const RootChain chain = MakeRootChain(Chain());
   ForceElementSpec spec = PitchLink();
   spec.free_length_reference = true;
-  const ForceElement f = MakeForceElement(spec, chain);
-  const ForceElementLoads l = EvaluateForceElement(chain, f, {0, 0, 0}, {0, 0, 0}, false);
+  const ForceElement f = Make(spec, chain);
+  const ForceElementLoads l = EvaluateForceElement(chain, f, Eigen::VectorXd::Zero(3),
+                                                   Eigen::VectorXd::Zero(3), false);
   EXPECT_NEAR(l.e(0), 0.0, 1e-15);
   EXPECT_NEAR(l.Q.norm(), 0.0, 1e-10);
 }
