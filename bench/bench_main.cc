@@ -1,7 +1,7 @@
 // Benchmarks of the eq. (1) assembly, the static residual, the rotating equilibrium, the
 // modal analysis, a Campbell sweep and a time-integration step for the general blade case
 // (validation/support/test_cases.h), clamped and (assembly, residual) on its articulated
-// root chain, over the element count. Run single-threaded, e.g.
+// root chain, with force elements (assembly), over the element count. Run single-threaded, e.g.
 //   taskset -c 1 build/bench/rotorbeam_bench --benchmark_min_time=0.2
 // What each measures: bench/README.md; the figures: docs/performance.md.
 
@@ -26,13 +26,28 @@ namespace {
 constexpr double kOmega = 40.0;  // [rad/s]
 
 // The general blade clamped at the hub, or on its articulated root chain (three hinges and
-// a rigid body: the hinge rows and borders of eq. (1)).
-enum class Root { clamped, articulated };
+// a rigid body: the hinge rows and borders of eq. (1)), or on that chain with a pitch link
+// (a spring_damper from the hub to the frame after the pitch hinge) and a spring_damper from
+// the hub to a blade section (the force elements' rows and their Jacobians).
+enum class Root { clamped, articulated, force_elements };
 
 rotorbeam::Model MakeModel(int elements, Root root = Root::clamped) {
-  rotorbeam::Case c = root == Root::clamped ? rotorbeam::testing::GeneralBladeCase(kOmega)
-                                            : rotorbeam::testing::ArticulatedBladeCase(kOmega);
+  namespace t = rotorbeam::testing;
+  rotorbeam::Case c =
+      root == Root::clamped ? t::GeneralBladeCase(kOmega) : t::ArticulatedBladeCase(kOmega);
   c.blade.mesh.elements = elements;
+  if (root == Root::force_elements) {
+    c.root[5].name = "horn";  // the pitch hinge
+    rotorbeam::ForceElementSpec link, tip;
+    link.from = t::AtFrame(-1, Eigen::Vector3d(0.3, 0.1, -0.2));
+    link.to = t::AtFrame(5, Eigen::Vector3d(0.0, 0.1, 0.0));
+    link.elastic.coefficient = 1e6;
+    tip.from = t::AtFrame(-1, Eigen::Vector3d(1.2, 0.3, -0.5));
+    tip.to = t::OnBlade(1.2, 0.05, -0.02);
+    tip.elastic.coefficient = 2e4;
+    tip.damping.coefficient = 50.0;
+    c.force_elements = {link, tip};
+  }
   return rotorbeam::BuildModel(c);
 }
 
@@ -105,6 +120,7 @@ void Residual(benchmark::State& state, Root root) {
 
 void BM_AssembleTerms(benchmark::State& state) { Assemble(state, Root::clamped); }
 void BM_AssembleArticulated(benchmark::State& state) { Assemble(state, Root::articulated); }
+void BM_AssembleForceElements(benchmark::State& state) { Assemble(state, Root::force_elements); }
 void BM_Residual(benchmark::State& state) { Residual(state, Root::clamped); }
 void BM_ResidualArticulated(benchmark::State& state) { Residual(state, Root::articulated); }
 
@@ -264,6 +280,7 @@ BENCHMARK(BM_AssembleArticulated)
     ->Apply(ElementCounts)
     ->Unit(benchmark::kMicrosecond)
     ->Complexity();
+BENCHMARK(BM_AssembleForceElements)->Arg(10)->Arg(40)->ArgName("N")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ResidualArticulated)
     ->Apply(ElementCounts)
     ->Unit(benchmark::kMicrosecond)

@@ -254,7 +254,7 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
   // Force elements, on the hinges that move their markers and the DOFs of the elements that
   // blade markers are on (the clamped root node's rows into the root loads).
   for (const ForceElement& f : model.force_elements) {
-    const std::vector<ForceElementDof> dofs = ForceElementDofs(model, f);
+    const std::vector<ForceElementDof> dofs = ForceElementDofs(f);
     const ForceElementLoads l =
         EvaluateForceElement(model.chain, f, ForceElementVariables(model, f, z),
                              ForceElementVariables(model, f, zd), need_k);

@@ -67,6 +67,16 @@ Mat3<T> RotationFromVector(const Vec3<T>& theta) {
   return Mat3<T>::Identity() + a * k + b * (k * k);
 }
 
+/// R(theta) v without the matrix (Rodrigues on the vector): v + sin(t)/t theta x v +
+/// (1-cos t)/t^2 theta x (theta x v).
+template <typename T>
+Vec3<T> RotateByVector(const Vec3<T>& theta, const Vec3<T>& v) {
+  T a, b;
+  detail::RodriguesCoefficients(T(theta.squaredNorm()), &a, &b);
+  const Vec3<T> tv = theta.cross(v);
+  return v + a * tv + b * theta.cross(tv);
+}
+
 /// The left Jacobian of SO(3) at the rotation vector theta [rad]: a change dtheta turns
 /// R(theta) into R(theta + dtheta) = R(dphi) R(theta) with dphi = J_l dtheta, to first order;
 /// J_l = I + (1-cos t)/t^2 theta~ + (t - sin t)/t^3 theta~^2. (t - sin t)/t^3 as a function
@@ -89,21 +99,30 @@ inline Eigen::Matrix3d SO3LeftJacobian(const Eigen::Vector3d& theta) {
 
 /// Rotation vector of a rotation matrix whose angle is below 90 degrees (the deformational
 /// rotations of an element): theta = asin(s)/s * vee(skew part), s = |vee|.
+namespace detail {
+// vee of the skew part (r - r^T)/2: sin(t) times the axis.
+template <typename T>
+Vec3<T> SkewVee(const Mat3<T>& r) {
+  return Vec3<T>(T(0.5) * (r(2, 1) - r(1, 2)), T(0.5) * (r(0, 2) - r(2, 0)),
+                 T(0.5) * (r(1, 0) - r(0, 1)));
+}
+// asin(s)/s = t / sin(t) by its series in s^2 = sin^2(t), for s^2 below 1e-6 (the first
+// neglected term, 5 s^6 / 112, below 5e-20).
+template <typename T>
+T SmallAngleRatio(const T& s2) {
+  return T(1) + s2 / T(6) + T(3) * s2 * s2 / T(40);
+}
+}  // namespace detail
+
 template <typename T>
 Vec3<T> RotationVectorFromMatrix(const Mat3<T>& r) {
   using std::asin;
   using std::sqrt;
-  const Vec3<T> v(T(0.5) * (r(2, 1) - r(1, 2)), T(0.5) * (r(0, 2) - r(2, 0)),
-                  T(0.5) * (r(1, 0) - r(0, 1)));
+  const Vec3<T> v = detail::SkewVee(r);
   const T s2 = v.squaredNorm();
-  T f;
-  if (s2 < 1e-6) {
-    f = T(1) + s2 / T(6) + T(3) * s2 * s2 / T(40);
-  } else {
-    const T s = sqrt(s2);
-    f = asin(s) / s;
-  }
-  return f * v;
+  if (s2 < 1e-6) return detail::SmallAngleRatio(s2) * v;
+  const T s = sqrt(s2);
+  return asin(s) / s * v;
 }
 
 /// Rotation vector of any rotation matrix, its angle t in [0, pi], t = atan2(sin t, cos t)
@@ -115,12 +134,11 @@ template <typename T>
 Vec3<T> RotationVectorOfAnyAngle(const Mat3<T>& r) {
   using std::atan2;
   using std::sqrt;
-  const Vec3<T> v(T(0.5) * (r(2, 1) - r(1, 2)), T(0.5) * (r(0, 2) - r(2, 0)),
-                  T(0.5) * (r(1, 0) - r(0, 1)));
+  const Vec3<T> v = detail::SkewVee(r);
   const T c = T(0.5) * (r(0, 0) + r(1, 1) + r(2, 2) - T(1));
   const T s2 = v.squaredNorm();
   if (!(c < 0.0)) {
-    if (s2 < 1e-6) return (T(1) + s2 / T(6) + T(3) * s2 * s2 / T(40)) * v;
+    if (s2 < 1e-6) return detail::SmallAngleRatio(s2) * v;
     const T s = sqrt(s2);
     return atan2(s, c) / s * v;
   }

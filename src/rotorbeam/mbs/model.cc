@@ -168,7 +168,7 @@ Model BuildModel(const Case& c) {
   return m;
 }
 
-std::vector<ForceElementDof> ForceElementDofs(const Model& model, const ForceElement& f) {
+std::vector<ForceElementDof> ForceElementDofs(const ForceElement& f) {
   std::vector<ForceElementDof> dofs;
   for (int j = 0; j < f.hinges; ++j) dofs.push_back({true, j});
   for (const Marker* mk : {&f.from, &f.to}) {
@@ -182,7 +182,7 @@ std::vector<ForceElementDof> ForceElementDofs(const Model& model, const ForceEle
 
 Eigen::VectorXd ForceElementVariables(const Model& model, const ForceElement& f,
                                       const Eigen::VectorXd& z) {
-  const std::vector<ForceElementDof> dofs = ForceElementDofs(model, f);
+  const std::vector<ForceElementDof> dofs = ForceElementDofs(f);
   Eigen::VectorXd x(dofs.size());
   for (size_t k = 0; k < dofs.size(); ++k) {
     const ForceElementDof& d = dofs[k];

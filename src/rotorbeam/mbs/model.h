@@ -69,7 +69,7 @@ struct ForceElementDof {
   bool hinge = true;
   int index = 0;
 };
-std::vector<ForceElementDof> ForceElementDofs(const Model& model, const ForceElement& f);
+std::vector<ForceElementDof> ForceElementDofs(const ForceElement& f);
 
 /// The element's variables at the blade's generalized coordinates z (or their rates):
 /// the clamped root node's DOFs are zero.

@@ -37,6 +37,17 @@ TEST(Rotation, RotationVectorInvertsRodrigues) {
   }
 }
 
+TEST(Rotation, RotateByVectorIsTheRotationMatrixTimesTheVector) {
+  const Eigen::Vector3d v(0.4, -1.3, 0.7);
+  for (const Eigen::Vector3d& theta :
+       {Eigen::Vector3d(0.3, -0.2, 0.5), Eigen::Vector3d(1e-5, 2e-5, -1e-5),
+        Eigen::Vector3d(0, 0, 2.5), Eigen::Vector3d(0, 0, 0)}) {
+    EXPECT_LT((RotateByVector<double>(theta, v) - RotationFromVector<double>(theta) * v).norm(),
+              kTol)
+        << theta.transpose();
+  }
+}
+
 // Up to 180 degrees; at 180 the vector's sign is a choice, so its rotation is compared.
 TEST(Rotation, RotationVectorOfAnyAngleInvertsRodrigues) {
   const Eigen::Vector3d axis = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
