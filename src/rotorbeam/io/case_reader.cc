@@ -560,6 +560,18 @@ class Map {
 
   std::string Path(std::string_view key) const { return Member(path_, key); }
   const std::vector<Entry>& entries() const { return entries_; }
+
+  /// Fails on the first key not in `allowed`, the keys of the map's kind (a subset of those it
+  /// was read with); `what` names that kind ("a hinge step").
+  void OnlyKeys(const std::vector<std::string_view>& allowed, std::string_view what) const {
+    for (const Entry& entry : entries_) {
+      if (!Contains(allowed, entry.key)) {
+        reader_.Fail(entry.key_node, Path(entry.key),
+                     fmt::format("key '{}' does not belong to {} (expected one of: {})",
+                                 entry.key, what, JoinKeys(allowed)));
+      }
+    }
+  }
   const YAML::Node& node() const { return node_; }
 
  private:
@@ -812,14 +824,7 @@ OmegaProfile Reader::ReadOmegaProfile(const YAML::Node& node, const std::string&
   const std::vector<std::string_view> allowed =
       ramp ? std::vector<std::string_view>{"type", "omega", "duration"}
            : std::vector<std::string_view>{"type", "points"};
-  for (const Map::Entry& entry : m.entries()) {
-    if (!Contains(allowed, entry.key)) {
-      Fail(entry.key_node, m.Path(entry.key),
-           fmt::format("key '{}' does not belong to an omega_profile of type {} (expected one "
-                       "of: {})",
-                       entry.key, NameOf(profile.type), JoinKeys(allowed)));
-    }
-  }
+  m.OnlyKeys(allowed, fmt::format("an omega_profile of type {}", NameOf(profile.type)));
   if (ramp) {
     profile.omega = ReadNumber(m.Required("omega"), m.Path("omega"), Bound::non_negative);
     profile.duration = ReadNumber(m.Required("duration"), m.Path("duration"), Bound::positive);
@@ -887,13 +892,7 @@ RootStep Reader::ReadRootStep(const YAML::Node& node, const std::string& path) c
   std::vector<std::string_view> allowed = {kind->key, "name"};
   if (kind->key == "hinge") allowed = {"hinge", "stiffness", "damping", "neutral_deg", "name"};
   if (kind->key == "rotate") allowed = {"rotate", "angle_deg", "name"};
-  for (const Map::Entry& entry : m.entries()) {
-    if (!Contains(allowed, entry.key)) {
-      Fail(entry.key_node, m.Path(entry.key),
-           fmt::format("key '{}' does not belong to a {} step (expected one of: {})", entry.key,
-                       kind->key, JoinKeys(allowed)));
-    }
-  }
+  m.OnlyKeys(allowed, fmt::format("a {} step", kind->key));
 
   RootStep step;
   if (const YAML::Node* n = m.Find("name")) {
@@ -967,14 +966,7 @@ ForceElementSpec Reader::ReadForceElement(const YAML::Node& node, const std::str
       spring ? std::vector<std::string_view>{"name", "type", "from", "to", "stiffness", "damping",
                                              "force_table", "damping_table", "free_length"}
              : std::vector<std::string_view>{"name", "type", "from", "to", "stiffness", "damping"};
-  for (const Map::Entry& entry : m.entries()) {
-    if (!Contains(allowed, entry.key)) {
-      Fail(entry.key_node, m.Path(entry.key),
-           fmt::format("key '{}' does not belong to a force element of type {} (expected one of: "
-                       "{})",
-                       entry.key, NameOf(f.type), JoinKeys(allowed)));
-    }
-  }
+  m.OnlyKeys(allowed, fmt::format("a force element of type {}", NameOf(f.type)));
   f.from = ReadMarker(m.Required("from"), m.Path("from"), root, axis);
   f.to = ReadMarker(m.Required("to"), m.Path("to"), root, axis);
   const RootChain chain = MakeRootChain(root);
@@ -1059,13 +1051,7 @@ MarkerSpec Reader::ReadMarker(const YAML::Node& node, const std::string& path,
   const std::vector<std::string_view> allowed =
       blade ? std::vector<std::string_view>{"body", "s", "r", "r_R", "offset"}
             : std::vector<std::string_view>{"body", "point"};
-  for (const Map::Entry& entry : m.entries()) {
-    if (!Contains(allowed, entry.key)) {
-      Fail(entry.key_node, m.Path(entry.key),
-           fmt::format("key '{}' does not belong to a marker on {} (expected one of: {})",
-                       entry.key, blade ? "the blade" : "a rigid body", JoinKeys(allowed)));
-    }
-  }
+  m.OnlyKeys(allowed, blade ? "a marker on the blade" : "a marker on a rigid body");
   if (!blade) {
     marker.point = ReadVector<3>(m.Required("point"), m.Path("point"));
     return marker;
@@ -1514,14 +1500,7 @@ TimeFunction Reader::ReadTimeFunction(const YAML::Node& node, const std::string&
   if (f.type == TimeFunction::Type::step) allowed = {"type", "start"};
   if (f.type == TimeFunction::Type::pulse) allowed = {"type", "start", "duration"};
   if (f.type == TimeFunction::Type::table) allowed = {"type", "points"};
-  for (const Map::Entry& entry : m.entries()) {
-    if (!Contains(allowed, entry.key)) {
-      Fail(entry.key_node, m.Path(entry.key),
-           fmt::format("key '{}' does not belong to a time function of this type (expected "
-                       "one of: {})",
-                       entry.key, JoinKeys(allowed)));
-    }
-  }
+  m.OnlyKeys(allowed, "a time function of this type");
   if (f.type == TimeFunction::Type::step || f.type == TimeFunction::Type::pulse) {
     f.start = ReadNumber(m.Required("start"), m.Path("start"), Bound::non_negative);
   }
@@ -1561,14 +1540,7 @@ StructuralDampingSpec Reader::ReadStructuralDamping(const YAML::Node& node,
   std::vector<std::string_view> allowed = {"type"};
   if (d.type == StructuralDampingSpec::Type::stiffness_proportional) allowed = {"type", "beta"};
   if (d.type == StructuralDampingSpec::Type::modal) allowed = {"type", "ratios"};
-  for (const Map::Entry& entry : m.entries()) {
-    if (!Contains(allowed, entry.key)) {
-      Fail(entry.key_node, m.Path(entry.key),
-           fmt::format("key '{}' does not belong to structural damping of this type (expected "
-                       "one of: {})",
-                       entry.key, JoinKeys(allowed)));
-    }
-  }
+  m.OnlyKeys(allowed, "structural damping of this type");
   if (d.type == StructuralDampingSpec::Type::stiffness_proportional) {
     d.beta = ReadNumber(m.Required("beta"), m.Path("beta"), Bound::non_negative);
   }
