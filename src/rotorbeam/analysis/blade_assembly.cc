@@ -256,8 +256,8 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
   for (const ForceElement& f : model.force_elements) {
     const std::vector<ForceElementDof> dofs = ForceElementDofs(f);
     const ForceElementLoads l =
-        EvaluateForceElement(model.chain, f, ForceElementVariables(model, f, z),
-                             ForceElementVariables(model, f, zd), need_k);
+        EvaluateForceElement(model.chain, f, ForceElementVariables(model, dofs, z),
+                             ForceElementVariables(model, dofs, zd), need_k);
     const int nv = static_cast<int>(dofs.size());
     for (int a = 0; a < nv; ++a) (dofs[a].hinge ? rh(dofs[a].index) : r(dofs[a].index)) += l.Q(a);
     if (!need_k) continue;

@@ -74,7 +74,8 @@ BladeEnergy CalcBladeEnergy(const Model& model, const Eigen::VectorXd& z, const 
     E.springs += 0.5 * h.stiffness * (beta[j] - h.neutral) * (beta[j] - h.neutral);
   }
   for (const ForceElement& f : model.force_elements) {
-    E.springs += ForceElementEnergy(model.chain, f, ForceElementVariables(model, f, z));
+    E.springs +=
+        ForceElementEnergy(model.chain, f, ForceElementVariables(model, ForceElementDofs(f), z));
   }
   return E;
 }

@@ -199,10 +199,10 @@ NewtonOutcome SimplifiedNewton(const Model& model, double omega, const Equilibri
 // centrifugal: eq. (1) at rest in the rotating frame), is sampled at 5 degree steps over
 // (-180, 180]; the angle is set to the zero where R_j rises through zero (a minimum of V)
 // with the least V (trapezoidal rule; of tied minima, the one nearest zero), interpolated
-// between the samples. A hinge whose row
-// stays at round-off over the turn (a lag hinge at rest under gravity along the shaft) is
-// neutral and keeps its angle. Under the continuation's load factor gravity and omega^2
-// scale together, so the rigid blade's angles are those of every load level.
+// between the samples. A hinge whose row stays at round-off over the turn (a lag hinge at
+// rest under gravity along the shaft) is neutral and keeps its angle. Under the
+// continuation's load factor gravity and omega^2 scale together, so the rigid blade's angles
+// are those of every load level.
 Eigen::VectorXd RigidBladeStart(const Model& model, double omega, int blade) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.free_dofs());
   const BladeDrive drive = SteadyDrive(model, omega, 1.0, blade);

@@ -24,7 +24,7 @@ EquilibriumSummary Summarize(const Model& model, const EquilibriumResult& eq) {
     s.hinges_deg[model.chain.hinges[j].name + "_deg"] = WrapAngleDeg(eq.q(model.HingeIndex(j)));
   }
   for (const ForceElement& f : model.force_elements) {
-    const Eigen::VectorXd x = ForceElementVariables(model, f, eq.q);
+    const Eigen::VectorXd x = ForceElementVariables(model, ForceElementDofs(f), eq.q);
     const ForceElementLoads l =
         EvaluateForceElement(model.chain, f, x, Eigen::VectorXd::Zero(x.size()), false);
     s.force_elements.push_back({f.name, f.type, l.e, l.sigma});

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "rotorbeam/mbs/input_error.h"
+#include "rotorbeam/mbs/force_element.h"
 #include "rotorbeam/mbs/radial_axis.h"
 #include "rotorbeam/mbs/root_chain.h"
 
@@ -470,7 +471,7 @@ class Reader {
                                                   const std::vector<RootStep>& root,
                                                   const AxisStations& axis) const;
   ForceElementSpec ReadForceElement(const YAML::Node& node, const std::string& path,
-                                    const std::vector<RootStep>& root,
+                                    const std::vector<RootStep>& root, const RootChain& chain,
                                     const AxisStations& axis) const;
   MarkerSpec ReadMarker(const YAML::Node& node, const std::string& path,
                         const std::vector<RootStep>& root, const AxisStations& axis) const;
@@ -938,8 +939,9 @@ std::vector<ForceElementSpec> Reader::ReadForceElements(const YAML::Node& node,
                                                         const AxisStations& axis) const {
   CheckList(node, path, 0, kMaxForceElements, "force elements");
   std::vector<ForceElementSpec> elements;
+  const RootChain chain = MakeRootChain(root);
   for (std::size_t i = 0; i < node.size(); ++i) {
-    elements.push_back(ReadForceElement(node[i], Index(path, i), root, axis));
+    elements.push_back(ReadForceElement(node[i], Index(path, i), root, chain, axis));
     for (std::size_t k = 0; k < i; ++k) {
       if (elements[k].name == elements.back().name) {
         Fail(node[i]["name"], Member(Index(path, i), "name"),
@@ -953,6 +955,7 @@ std::vector<ForceElementSpec> Reader::ReadForceElements(const YAML::Node& node,
 
 ForceElementSpec Reader::ReadForceElement(const YAML::Node& node, const std::string& path,
                                           const std::vector<RootStep>& root,
+                                          const RootChain& chain,
                                           const AxisStations& axis) const {
   const Map m(*this, node, path, kForceElementKeys,
               "a force element (a map with the keys name, type, from, to and its properties)");
@@ -969,16 +972,7 @@ ForceElementSpec Reader::ReadForceElement(const YAML::Node& node, const std::str
   m.OnlyKeys(allowed, fmt::format("a force element of type {}", NameOf(f.type)));
   f.from = ReadMarker(m.Required("from"), m.Path("from"), root, axis);
   f.to = ReadMarker(m.Required("to"), m.Path("to"), root, axis);
-  const RootChain chain = MakeRootChain(root);
-  // The hinges that move a marker's body: those up to its root step, or all for the blade
-  // (whose elastic motion moves its markers apart from any other body's).
-  const auto moved_by = [&chain](const MarkerSpec& marker) {
-    return marker.body == MarkerSpec::Body::blade ? chain.hinge_count() + 1
-                                                  : HingesUpTo(chain, marker.root_step);
-  };
-  const bool both_on_blade =
-      f.from.body == MarkerSpec::Body::blade && f.to.body == MarkerSpec::Body::blade;
-  if (!both_on_blade && moved_by(f.from) == moved_by(f.to)) {
+  if (!MarkersMoveApart(chain, f.from, f.to)) {
     Fail(m.Required("to"), m.Path("to"),
          "expected markers on two bodies that a hinge moves relative to each other: no hinge "
          "lies between from and to, so the element would do nothing");

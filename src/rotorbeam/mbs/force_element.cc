@@ -127,6 +127,16 @@ Derivatives Differentiate(const RootChain& chain, const ForceElement& f, const E
 
 }  // namespace
 
+int HingesMoving(const RootChain& chain, MarkerSpec::Body body, int root_step) {
+  return body == MarkerSpec::Body::blade ? chain.hinge_count() : HingesUpTo(chain, root_step);
+}
+
+bool MarkersMoveApart(const RootChain& chain, const MarkerSpec& a, const MarkerSpec& b) {
+  // the blade's elasticity moves its sections
+  if (a.body == MarkerSpec::Body::blade || b.body == MarkerSpec::Body::blade) return true;
+  return HingesMoving(chain, a.body, a.root_step) != HingesMoving(chain, b.body, b.root_step);
+}
+
 ForceElement MakeForceElement(const ForceElementSpec& spec, const RootChain& chain,
                               const Marker& from, const Marker& to, const std::string& source) {
   ForceElement f;
@@ -135,10 +145,8 @@ ForceElement MakeForceElement(const ForceElementSpec& spec, const RootChain& cha
   f.key_path = spec.key_path;
   f.from = from;
   f.to = to;
-  const auto moved_by = [&chain](const Marker& m) {
-    return m.on_blade() ? chain.hinge_count() : HingesUpTo(chain, m.root_step);
-  };
-  f.hinges = std::max(moved_by(from), moved_by(to));
+  f.hinges = std::max(HingesMoving(chain, from.body, from.root_step),
+                      HingesMoving(chain, to.body, to.root_step));
   f.elastic = ForceLaw(spec.elastic);
   f.damping = ForceLaw(spec.damping);
   f.stiffness = spec.stiffness;

@@ -70,6 +70,14 @@ struct ForceElement {
   }
 };
 
+/// The hinges that move a marker's body: hinges 0 to this number - 1 (all of them for the
+/// blade, whose floating frame is the chain's last).
+int HingesMoving(const RootChain& chain, MarkerSpec::Body body, int root_step);
+
+/// Whether a hinge or the blade's elasticity lies between two markers: otherwise they keep
+/// their distance and pose, and an element between them does nothing.
+bool MarkersMoveApart(const RootChain& chain, const MarkerSpec& a, const MarkerSpec& b);
+
 /// The element of a validated spec with its markers resolved (a blade marker by the model
 /// builder): the hinges it depends on, the free length `reference` and the relative pose
 /// with every hinge at zero and the blade undeformed. A spring_damper whose markers coincide

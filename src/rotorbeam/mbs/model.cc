@@ -180,9 +180,8 @@ std::vector<ForceElementDof> ForceElementDofs(const ForceElement& f) {
   return dofs;
 }
 
-Eigen::VectorXd ForceElementVariables(const Model& model, const ForceElement& f,
+Eigen::VectorXd ForceElementVariables(const Model& model, const std::vector<ForceElementDof>& dofs,
                                       const Eigen::VectorXd& z) {
-  const std::vector<ForceElementDof> dofs = ForceElementDofs(f);
   Eigen::VectorXd x(dofs.size());
   for (size_t k = 0; k < dofs.size(); ++k) {
     const ForceElementDof& d = dofs[k];

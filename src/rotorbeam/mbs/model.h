@@ -71,9 +71,9 @@ struct ForceElementDof {
 };
 std::vector<ForceElementDof> ForceElementDofs(const ForceElement& f);
 
-/// The element's variables at the blade's generalized coordinates z (or their rates):
-/// the clamped root node's DOFs are zero.
-Eigen::VectorXd ForceElementVariables(const Model& model, const ForceElement& f,
+/// The element's variables (its ForceElementDofs) at the blade's generalized coordinates z
+/// (or their rates): the clamped root node's DOFs are zero.
+Eigen::VectorXd ForceElementVariables(const Model& model, const std::vector<ForceElementDof>& dofs,
                                       const Eigen::VectorXd& z);
 
 /// Discretizes the case: nodes at every property jump and axis vertex (inserted, or the
