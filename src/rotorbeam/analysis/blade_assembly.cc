@@ -16,21 +16,21 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 using RowVector6d = Eigen::Matrix<double, 1, 6>;
 using Matrix6x12 = Eigen::Matrix<double, 6, 12>;
 
-// The partial velocities of hinge j for a frame downstream of it: turning the hinge turns
-// the frame at n_j and moves its origin at n_j x (0 - o_j). A wrench w = (force F, moment M
-// about the frame's origin) in that frame does the virtual work P_j w = n_j . (M - o_j x F),
-// its moment about the hinge axis: the rigid-body rows of eq. (1) projected on the hinge.
+// The partial velocity of joint variable j for a frame: a unit rate of it moves the frame's
+// origin at t_j and turns the frame at n_j (a hinge: n_j its axis, t_j = n_j x (0 - o_j)).
+// A wrench w = (force F, moment M about the frame's origin) in that frame does the virtual
+// work P_j w = t_j . F + n_j . M (for a hinge n_j . (M - o_j x F), its moment about the
+// axis): the rigid-body rows of eq. (1) projected on the joint.
 RowVector6d PartialVelocity(const FrameJacobian& f, int j) {
   RowVector6d P;
-  P.head<3>() = -f.n[j].cross(f.o[j]).transpose();
+  P.head<3>() = f.t[j].transpose();
   P.tail<3>() = f.n[j].transpose();
   return P;
 }
 
-// d(P_j w)/dx through n_j and o_j alone, w held: (M - o x F)^T dn + (n x F)^T do.
+// d(P_j w)/dx through t_j and n_j alone, w held: F^T dt + M^T dn.
 Eigen::RowVectorXd HingeMomentByAxis(const FrameJacobian& f, int j, const Vector6d& w) {
-  const Eigen::Vector3d F = w.head<3>(), M = w.tail<3>();
-  return (M - f.o[j].cross(F)).transpose() * f.dn[j] + f.n[j].cross(F).transpose() * f.d_o[j];
+  return w.head<3>().transpose() * f.dt[j] + w.tail<3>().transpose() * f.dn[j];
 }
 
 // P_j of every hinge upstream of the frame, once per evaluation.

@@ -85,8 +85,8 @@ class EnergySplit {
     for (int j = 0; j < nh; ++j) beta[j] = q(model.HingeIndex(j));
     const ChainState<double> chain = EvaluateChain<double>(model.chain, {}, beta, beta, beta);
     for (int j = 0; j < nh; ++j) {
+      t_.push_back(chain.ffr.t[j]);
       n_.push_back(chain.ffr.n[j]);
-      o_.push_back(chain.ffr.o[j]);
     }
     for (int i = 0; i <= model.element_count(); ++i) {
       const Eigen::Vector3d X = i < model.element_count() ? model.elements[i].X_A
@@ -108,7 +108,7 @@ class EnergySplit {
         pt.hinge.resize(4, nh);
         const Eigen::Vector3d x = p.X + p.S.topRows<3>() * qe;
         for (int j = 0; j < nh; ++j) {
-          pt.hinge.col(j).head<3>() = dirs * chain.ffr.n[j].cross(x - chain.ffr.o[j]);
+          pt.hinge.col(j).head<3>() = dirs * (chain.ffr.t[j] + chain.ffr.n[j].cross(x));
           pt.hinge(3, j) = b.axial.dot(chain.ffr.n[j]);
         }
         const SectionMomentsFFR<double> sm =
@@ -135,7 +135,7 @@ class EnergySplit {
       }
       for (int j = 0; j < nh; ++j) {
         const std::complex<double> beta = r(model_.HingeIndex(j));
-        t += (n_[j].cross(node_x_[i] - o_[j])).cast<std::complex<double>>() * beta;
+        t += (t_[j] + n_[j].cross(node_x_[i])).cast<std::complex<double>>() * beta;
         w += n_[j].cast<std::complex<double>>() * beta;
       }
       out.row(i) << t.transpose(), w.transpose();
@@ -180,7 +180,7 @@ class EnergySplit {
   };
   const Model& model_;
   std::vector<Point> points_;
-  std::vector<Eigen::Vector3d> n_, o_;  // hinge axes and points at equilibrium (FFR)
+  std::vector<Eigen::Vector3d> t_, n_;  // hinges' partial velocities at equilibrium (FFR)
   std::vector<Eigen::Vector3d> node_x_;  // node positions at equilibrium (FFR)
 };
 

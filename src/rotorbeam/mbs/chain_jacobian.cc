@@ -15,10 +15,10 @@ FrameJacobian ValuesOf(const ChainFrame<double>& f, int columns) {
   FrameJacobian out;
   out.m = {f.a, f.omega, f.alpha, f.g};
   out.dm = Eigen::Matrix<double, 12, Eigen::Dynamic>::Zero(12, columns);
+  out.t = f.t;
   out.n = f.n;
-  out.o = f.o;
-  out.dn.assign(f.n.size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, columns));
-  out.d_o = out.dn;
+  out.dt.assign(f.t.size(), Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, columns));
+  out.dn = out.dt;
   return out;
 }
 
@@ -28,9 +28,9 @@ void SetColumn(const ChainFrame<Dual>& f, int k, FrameJacobian* out) {
   out->dm.block<3, 1>(3, k) = Tangent(f.omega);
   out->dm.block<3, 1>(6, k) = Tangent(f.alpha);
   out->dm.block<3, 1>(9, k) = Tangent(f.g);
-  for (size_t j = 0; j < f.n.size(); ++j) {
+  for (size_t j = 0; j < f.t.size(); ++j) {
+    out->dt[j].col(k) = Tangent(f.t[j]);
     out->dn[j].col(k) = Tangent(f.n[j]);
-    out->d_o[j].col(k) = Tangent(f.o[j]);
   }
 }
 

@@ -19,8 +19,10 @@ struct FrameJacobian {
   /// d(a, omega, alpha, g)/dx: 12 x 3 NH, columns beta_j at j, beta'_j at NH + j, beta''_j
   /// at 2 NH + j.
   Eigen::Matrix<double, 12, Eigen::Dynamic> dm;
-  std::vector<Eigen::Vector3d> n, o;  ///< axis and a point of each upstream hinge [-, m]
-  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> dn, d_o;  ///< their d/dx
+  /// Partial velocity of each joint variable (root_chain.h): origin velocity t_j [m] and
+  /// angular velocity n_j per unit rate.
+  std::vector<Eigen::Vector3d> t, n;
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> dt, dn;  ///< their d/dx
 };
 
 struct ChainJacobian {

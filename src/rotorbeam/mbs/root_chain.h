@@ -6,11 +6,12 @@
 //
 // The kinematics are recursive, each frame's quantities in its own components: angular
 // velocity omega and acceleration alpha, origin velocity v and acceleration a (absolute,
-// the hub centre fixed), gravity g, and, for each hinge upstream, its axis n_j and a point o_j
-// on it. They are templates so that automatic differentiation (mbs/chain_jacobian.h) gives
-// their derivatives by the hinge angles, rates and accelerations: the frame motion's terms
-// linear in beta'' make the mass matrix rows of eq. (1). The partial velocities themselves
-// are n_j and n_j x (0 - o_j) (analysis/blade_assembly.cc).
+// the hub centre fixed), gravity g, and, for each joint variable, the frame's partial
+// velocity (t_j, n_j): the velocity of its origin and its angular velocity per unit rate of
+// that variable (zero for a joint downstream). They are templates so that automatic
+// differentiation (mbs/chain_jacobian.h) gives their derivatives by the hinge angles, rates
+// and accelerations: the frame motion's terms linear in beta'' make the mass matrix rows of
+// eq. (1).
 
 #include <Eigen/Core>
 #include <string>
@@ -59,7 +60,9 @@ struct ChainFrame {
   Vec3<T> omega, alpha, v, a, g;
   Mat3<T> R;  ///< orientation in the blade's hub frame (frame components -> hub components)
   Vec3<T> p;  ///< origin in the blade's hub frame [m]
-  std::vector<Vec3<T>> n, o;  ///< axis and point of each upstream hinge, in this frame
+  /// Partial velocity of each joint variable: origin velocity t_j and angular velocity n_j
+  /// per unit rate (a hinge: its axis n_j, and t_j = n_j x (0 - o_j) for a point o_j on it).
+  std::vector<Vec3<T>> t, n;
 };
 
 template <typename T>
@@ -88,6 +91,8 @@ ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
   f.g = (RotZ(hub.psi).transpose() * hub.g_inertial).cast<T>();
   f.R = Mat3<T>::Identity();
   f.p = Vec3<T>::Zero();
+  f.t.assign(beta.size(), Vec3<T>::Zero());
+  f.n = f.t;
   ChainState<T> out;
   // Every vector turns into the child's components by R^T.
   auto rotate = [](ChainFrame<T>* x, const Mat3<T>& R) {
@@ -97,8 +102,8 @@ ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
     x->v = Rt * x->v;
     x->a = Rt * x->a;
     x->g = Rt * x->g;
+    for (auto& t : x->t) t = Rt * t;
     for (auto& n : x->n) n = Rt * n;
-    for (auto& o : x->o) o = Rt * o;
     x->R = x->R * R;
   };
   for (const RootChain::Step& s : chain.steps) {
@@ -107,7 +112,7 @@ ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
         const Vec3<T> d = s.offset.cast<T>();
         f.v += f.omega.cross(d);
         f.a += f.alpha.cross(d) + f.omega.cross(f.omega.cross(d));
-        for (auto& o : f.o) o -= d;
+        for (size_t j = 0; j < f.t.size(); ++j) f.t[j] += f.n[j].cross(d);
         f.p += f.R * d;
         break;
       }
@@ -122,8 +127,7 @@ ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
         // alpha_c = alpha_p + omega_p x n beta' + n beta''.
         f.alpha += f.omega.cross(n * beta_d[s.index]) + n * beta_dd[s.index];
         f.omega += n * beta_d[s.index];
-        f.n.push_back(n);
-        f.o.push_back(Vec3<T>::Zero());
+        f.n[s.index] = n;  // t: the origin is on the axis
         break;
       }
       case RootChain::Step::Kind::body:
