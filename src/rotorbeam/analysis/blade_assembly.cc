@@ -33,7 +33,7 @@ Eigen::RowVectorXd HingeMomentByAxis(const FrameJacobian& f, int j, const Vector
   return w.head<3>().transpose() * f.dt[j] + w.tail<3>().transpose() * f.dn[j];
 }
 
-// P_j of every hinge upstream of the frame, once per evaluation.
+// P_j of every joint variable and of the hub's spin (the last), once per evaluation.
 std::vector<RowVector6d> PartialVelocities(const FrameJacobian& f) {
   std::vector<RowVector6d> P;
   for (int j = 0; j < static_cast<int>(f.n.size()); ++j) P.push_back(PartialVelocity(f, j));
@@ -100,14 +100,14 @@ void Dense(int nf, const Eigen::MatrixXd& m, Triplets* t) {
       if (m(i, j) != 0.0) t->emplace_back(nf + i, nf + j, m(i, j));
 }
 
-// The hinge-block rows of one wrench's derivative by the chain variables x = (beta, beta',
+// The joint-block rows of one wrench's derivative by the chain variables x = (beta, beta',
 // beta''): the stiffness, damping and mass columns.
 void AddChainDerivative(const Eigen::RowVectorXd& dh_dx, int j, Eigen::MatrixXd* Khh,
                         Eigen::MatrixXd* Dhh, Eigen::MatrixXd* Mhh) {
-  const int nh = static_cast<int>(Khh->cols());
-  Khh->row(j) -= dh_dx.head(nh);
-  Dhh->row(j) -= dh_dx.segment(nh, nh);
-  Mhh->row(j) -= dh_dx.tail(nh);
+  const int nj = static_cast<int>(Khh->cols());
+  Khh->row(j) -= dh_dx.head(nj);
+  Dhh->row(j) -= dh_dx.segment(nj, nj);
+  Mhh->row(j) -= dh_dx.tail(nj);
 }
 
 }  // namespace
@@ -115,36 +115,40 @@ void AddChainDerivative(const Eigen::RowVectorXd& dh_dx, int j, Eigen::MatrixXd*
 Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
                             const Eigen::VectorXd& zd, const Eigen::VectorXd& zdd,
                             const BladeDrive& drive, Jacobians jac) {
-  const int nf = model.flexible_dofs(), n = model.free_dofs(), nh = model.hinge_count();
+  // The joint variables: the hinge angles, then the support's coordinates if z has them.
+  const int nf = model.flexible_dofs(), nh = model.hinge_count();
+  const int n = static_cast<int>(z.size()), nj = n - nf;
   const Eigen::VectorXd q = ExpandToFull(model, z), qd = ExpandToFull(model, zd),
                         qdd = ExpandToFull(model, zdd);
   const bool geometric = model.options.geometric_stiffness;
   const bool need_k = jac != Jacobians::none, need_dm = jac == Jacobians::all;
   const ElementDerivatives derivatives = !need_k   ? ElementDerivatives::none
-                                         : nh > 0 ? ElementDerivatives::state_and_frame
+                                         : nj > 0 ? ElementDerivatives::state_and_frame
                                                   : ElementDerivatives::flexible_state;
 
-  std::vector<double> b(nh), bd(nh), bdd(nh);
-  for (int j = 0; j < nh; ++j) {
-    const int k = model.HingeIndex(j);
-    b[j] = z(k);
-    bd[j] = zd(k);
-    bdd[j] = zdd(k);
+  std::vector<double> b(nj), bd(nj), bdd(nj);
+  for (int j = 0; j < nj; ++j) {
+    b[j] = z(nf + j);
+    bd[j] = zd(nf + j);
+    bdd[j] = zdd(nf + j);
   }
   const HubMotion hub{drive.omega, drive.omega_dot, drive.azimuth,
                       drive.load_factor * model.rotor.gravity};
   const ChainJacobian chain =
-      EvaluateChainJacobian(model.chain, hub, b, bd, bdd, need_k && nh > 0);
+      EvaluateChainJacobian(model.chain, hub, b, bd, bdd, need_k && nj > 0);
   const FrameJacobian& ffr = chain.ffr;
   const std::vector<RowVector6d> P_ffr = PartialVelocities(ffr);
 
   Eigen::VectorXd r = Eigen::VectorXd::Zero(model.full_dofs()), f_int = r;
-  Eigen::VectorXd rh = Eigen::VectorXd::Zero(nh);
-  Eigen::MatrixXd Khh = Eigen::MatrixXd::Zero(nh, nh), Dhh = Khh, Mhh = Khh;
+  Eigen::VectorXd rh = Eigen::VectorXd::Zero(nj);
+  Eigen::MatrixXd Khh = Eigen::MatrixXd::Zero(nj, nj), Dhh = Khh, Mhh = Khh;
+  // The drive torque about the hub's spin axis: the spin's partial velocity (after the
+  // joints' in the frames' twists) on the same wrenches.
+  double drive_torque = 0;
   Triplets tk, tke, td, tm;
   if (need_k) {  // an element's block and its hinge borders; the hinge block
-    const size_t per_element = kElementDofs * kElementDofs + 2 * kElementDofs * nh;
-    const size_t count = model.element_count() * per_element + nh * nh + model.D_ff.nonZeros();
+    const size_t per_element = kElementDofs * kElementDofs + 2 * kElementDofs * nj;
+    const size_t count = model.element_count() * per_element + nj * nj + model.D_ff.nonZeros();
     tk.reserve(count);
     if (need_dm) {
       tke.reserve(count);
@@ -156,8 +160,8 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
   // Per element: the flexible rows of eq. (1); its rigid-body rows (a wrench at the FFR
   // origin) on each hinge, h_j = P_j Q_rigid, whose derivatives by the element's DOFs are
   // P_j dQ_rigid/dq and by the chain variables P_j dQ_rigid/dm dm/dx plus those through P_j.
-  Eigen::MatrixXd dQf_dx(kElementDofs, 3 * nh);
-  Eigen::Matrix<double, Eigen::Dynamic, kElementDofs> h_q(nh, kElementDofs), h_qd = h_q, h_M = h_q;
+  Eigen::MatrixXd dQf_dx(kElementDofs, 3 * nj);
+  Eigen::Matrix<double, Eigen::Dynamic, kElementDofs> h_q(nj, kElementDofs), h_qd = h_q, h_M = h_q;
   for (int e = 0; e < model.element_count(); ++e) {
     const BeamElement& el = model.elements[e];
     const int o = Model::ElementOffset(e);
@@ -175,12 +179,13 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
     const Vector6d w = t.Q.head<kRigidRows>();
     r.segment<kElementDofs>(o) += fe - t.Q.tail<kElementDofs>();
     f_int.segment<kElementDofs>(o) += fe;
-    for (int j = 0; j < nh; ++j) rh(j) -= P_ffr[j] * w;
+    for (int j = 0; j < nj; ++j) rh(j) -= P_ffr[j] * w;
+    drive_torque -= P_ffr[nj] * w;
     if (!need_k) continue;
     Scatter(o, ke - t.dQ_dq.bottomRows<kElementDofs>(), &tk);
-    if (nh > 0) {
+    if (nj > 0) {
       dQf_dx.noalias() = t.dQ_dm.bottomRows<kElementDofs>() * ffr.dm;
-      for (int j = 0; j < nh; ++j) {
+      for (int j = 0; j < nj; ++j) {
         const RowVector6d& P = P_ffr[j];
         h_q.row(j) = P * t.dQ_dq.topRows<kRigidRows>();
         h_qd.row(j) = P * t.dQ_dqd.topRows<kRigidRows>();
@@ -189,10 +194,10 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
                                HingeMomentByAxis(ffr, j, w),
                            j, &Khh, &Dhh, &Mhh);
       }
-      Border(o, nf, -dQf_dx.leftCols(nh), -h_q, &tk);
+      Border(o, nf, -dQf_dx.leftCols(nj), -h_q, &tk);
       if (need_dm) {
-        Border(o, nf, -dQf_dx.middleCols(nh, nh), -h_qd, &td);
-        Border(o, nf, -dQf_dx.rightCols(nh), h_M, &tm);
+        Border(o, nf, -dQf_dx.middleCols(nj, nj), -h_qd, &td);
+        Border(o, nf, -dQf_dx.rightCols(nj), h_M, &tm);
       }
     }
     if (!need_dm) continue;
@@ -216,7 +221,8 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
     Vector6d w;
     w.head<3>() = F;
     w.tail<3>() = Mo + u.cross(F);
-    for (int j = 0; j < nh; ++j) {
+    drive_torque -= P_ffr[nj] * w;
+    for (int j = 0; j < nj; ++j) {
       rh(j) -= P_ffr[j] * w;
       if (!need_k) continue;
       // d/dq n.(u x F) = (F x n)^T S_tra
@@ -224,7 +230,7 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
       for (int i = 0; i < kElementDofs; ++i)
         if (Generalized(o + i) >= 0 && row(i) != 0.0)
           tk.emplace_back(nf + j, Generalized(o + i), -row(i));
-      Khh.row(j) -= HingeMomentByAxis(ffr, j, w).head(nh);
+      Khh.row(j) -= HingeMomentByAxis(ffr, j, w).head(nj);
     }
   }
 
@@ -233,7 +239,8 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
     const FrameJacobian& fb = chain.bodies[k];
     Matrix6x12 dw;
     const Vector6d w = RigidBodyWrench(model.chain.bodies[k].spec, fb.m, need_k ? &dw : nullptr);
-    for (int j = 0; j < static_cast<int>(fb.n.size()); ++j) {
+    drive_torque -= PartialVelocity(fb, nj) * w;
+    for (int j = 0; j < nj; ++j) {
       const RowVector6d P = PartialVelocity(fb, j);
       rh(j) -= P * w;
       if (need_k) AddChainDerivative((P * dw) * fb.dm + HingeMomentByAxis(fb, j, w), j, &Khh,
@@ -284,7 +291,8 @@ Linearization AssembleBlade(const Model& model, const Eigen::VectorXd& z,
   lin.root_loads.moment = -r.segment<3>(3);
   lin.residual.resize(n);
   lin.residual.head(nf) = r.tail(nf);
-  lin.residual.tail(nh) = rh;
+  lin.residual.tail(nj) = rh;
+  lin.drive_torque = drive_torque;
   lin.f_internal = Eigen::VectorXd::Zero(n);
   lin.f_internal.head(nf) = f_int.tail(nf);
   // Structural damping, eq. (1): D_ff r_I'.

@@ -17,19 +17,24 @@ double SectionKinetic(double I00, const SectionMomentsFFR<double>& sm, const Eig
 
 BladeEnergy CalcBladeEnergy(const Model& model, const Eigen::VectorXd& z, const Eigen::VectorXd& zd,
                             const BladeDrive& drive) {
-  const int nh = model.hinge_count();
-  std::vector<double> beta(nh), beta_d(nh), zero(nh, 0.0);
-  for (int j = 0; j < nh; ++j) {
-    beta[j] = z(model.HingeIndex(j));
-    beta_d[j] = zd(model.HingeIndex(j));
+  // The joint variables: hinge angles, and the support's coordinates if z has them.
+  const int nf = model.flexible_dofs(), nh = model.hinge_count();
+  const int nj = static_cast<int>(z.size()) - nf;
+  std::vector<double> beta(nj), beta_d(nj), zero(nj, 0.0);
+  for (int j = 0; j < nj; ++j) {
+    beta[j] = z(nf + j);
+    beta_d[j] = zd(nf + j);
   }
+  std::vector<double> hinge_rates = zero, support_rates = zero;
+  for (int j = 0; j < nj; ++j) (j < nh ? hinge_rates : support_rates)[j] = beta_d[j];
   const HubMotion hub{drive.omega, 0.0, drive.azimuth, drive.load_factor * model.rotor.gravity};
   HubMotion still = hub;
   still.omega = 0;
-  // absolute, relative to the hub frame (hub at rest), transport (hinges frozen)
+  // absolute; relative to the hub frame (hub still, support at rest); transport: the hub
+  // frame's motion (spin and support) with the hinges and the blade frozen
   const ChainState<double> abs = EvaluateChain<double>(model.chain, hub, beta, beta_d, zero);
-  const ChainState<double> rel = EvaluateChain<double>(model.chain, still, beta, beta_d, zero);
-  const ChainState<double> tra = EvaluateChain<double>(model.chain, hub, beta, zero, zero);
+  const ChainState<double> rel = EvaluateChain<double>(model.chain, still, beta, hinge_rates, zero);
+  const ChainState<double> tra = EvaluateChain<double>(model.chain, hub, beta, support_rates, zero);
   const Eigen::Vector3d p_F = abs.ffr.R.transpose() * abs.ffr.p;  // FFR origin, FFR components
 
   BladeEnergy E;
@@ -69,6 +74,10 @@ BladeEnergy CalcBladeEnergy(const Model& model, const Eigen::VectorXd& z, const 
     E.transport += kinetic(tra.bodies[k]);
     E.gravity -= b.mass * f.g.dot(f.R.transpose() * f.p + b.cg);
   }
+  // The support's translation lifts the whole blade and chain: -m g . x_hub.
+  double mass = model.blade_mass;
+  for (const ChainBody& b : model.chain.bodies) mass += b.spec.mass;
+  E.gravity -= mass * hub.g_inertial.dot(abs.hub_position);
   for (int j = 0; j < nh; ++j) {
     const ChainHinge& h = model.chain.hinges[j];
     E.springs += 0.5 * h.stiffness * (beta[j] - h.neutral) * (beta[j] - h.neutral);

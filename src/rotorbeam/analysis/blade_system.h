@@ -49,7 +49,9 @@ struct RootLoads {
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< [N m]
 };
 
-/// R and, as asked, its Jacobians: K = dR/dz (structural + geometric + centrifugal +
+/// R and, as asked, its Jacobians, in the blade's coordinates z; in its extended coordinates
+/// (z, s) when z has Model::extended_dofs() entries, the support's rows (the blade's loads on
+/// the support's coordinates) and columns included: K = dR/dz (structural + geometric + centrifugal +
 /// propeller-moment terms, hinge springs), D = dR/dz' (gyroscopic, D_ff, hinge dampers),
 /// M = dR/dz''. The terms of M(z) z'' that depend on z are not differentiated in K (they
 /// vanish at an equilibrium, where z'' = 0).
@@ -59,6 +61,9 @@ struct Linearization {
   Eigen::VectorXd residual;
   Eigen::VectorXd f_internal;  ///< the internal-force part f_int of the residual
   RootLoads root_loads;
+  /// [N m] the moment about the shaft that the hub's drive applies to the blade and its chain
+  /// to keep the prescribed speed (the spin's row of the residual, with the sign of a load).
+  double drive_torque = 0;
 };
 enum class Jacobians { none, stiffness, all };
 

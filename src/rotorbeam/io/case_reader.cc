@@ -96,7 +96,10 @@ constexpr double kTipTol = 1e-6;
 // map's type or kind is known (omega_profile, root steps, time functions, structural damping),
 // its keys are checked further against a subset.
 using Keys = std::vector<std::string_view>;
-const Keys kCaseKeys = {"name", "rotor", "root", "blade", "force_elements", "model"};
+const Keys kCaseKeys = {"name", "rotor", "hub", "root", "blade", "force_elements", "model"};
+const Keys kHubKeys = {"support"};
+const Keys kSupportKeys = {"x", "y", "z", "roll", "pitch"};
+const Keys kSupportAxisKeys = {"mass", "inertia", "stiffness", "damping"};
 const Keys kRotorKeys = {"omega", "blades", "gravity", "omega_profile"};
 const Keys kOmegaProfileKeys = {"type", "omega", "duration", "points"};
 const Keys kRootStepKeys = {"offset",      "hinge",  "stiffness", "damping",
@@ -122,8 +125,11 @@ struct KeyTable {
   std::string_view path;  // of the map
   const Keys* keys;
 };
-const std::array<KeyTable, 17> kKeyTables = {{{"", &kCaseKeys},
+const std::array<KeyTable, 20> kKeyTables = {{{"", &kCaseKeys},
                                               {"rotor", &kRotorKeys},
+                                              {"hub", &kHubKeys},
+                                              {"hub.support", &kSupportKeys},
+                                              {"hub.support.<direction>", &kSupportAxisKeys},
                                               {"rotor.omega_profile", &kOmegaProfileKeys},
                                               {"root[i]", &kRootStepKeys},
                                               {"root[i].rigid_body", &kRigidBodyKeys},
@@ -444,6 +450,7 @@ class Reader {
                  std::string_view items) const;
 
   Rotor ReadRotor(const YAML::Node& node, const std::string& path) const;
+  std::vector<SupportAxisSpec> ReadHub(const YAML::Node& node, const std::string& path) const;
   OmegaProfile ReadOmegaProfile(const YAML::Node& node, const std::string& path) const;
   std::vector<RootStep> ReadRoot(const YAML::Node& node, const std::string& path) const;
   RootStep ReadRootStep(const YAML::Node& node, const std::string& path) const;
@@ -787,6 +794,7 @@ Case Reader::ReadCase(const std::string& yaml) const {
   c.source = file_;
   if (const YAML::Node* name = top.Find("name")) c.name = ReadText(*name, top.Path("name"));
   c.rotor = ReadRotor(top.Required("rotor"), top.Path("rotor"));
+  if (const YAML::Node* hub = top.Find("hub")) c.support = ReadHub(*hub, top.Path("hub"));
   if (const YAML::Node* root = top.Find("root")) c.root = ReadRoot(*root, top.Path("root"));
   c.blade = ReadBlade(top.Required("blade"), top.Path("blade"), c.root);
   if (const YAML::Node* f = top.Find("force_elements")) {
@@ -814,6 +822,40 @@ Rotor Reader::ReadRotor(const YAML::Node& node, const std::string& path) const {
     rotor.omega_profile = ReadOmegaProfile(*n, m.Path("omega_profile"));
   }
   return rotor;
+}
+
+std::vector<SupportAxisSpec> Reader::ReadHub(const YAML::Node& node,
+                                            const std::string& path) const {
+  const Map hub(*this, node, path, kHubKeys, "a map with the key support");
+  const YAML::Node* support = hub.Find("support");
+  if (support == nullptr) return {};
+  const Map m(*this, *support, hub.Path("support"), kSupportKeys,
+              "a map of support directions (x, y, z, roll, pitch)");
+  std::vector<SupportAxisSpec> axes;
+  for (const EnumName<SupportDirection>& d : NameTable<SupportDirection>::names) {
+    const YAML::Node* n = m.Find(d.name);
+    if (n == nullptr) continue;
+    const bool translation = d.value == SupportDirection::x || d.value == SupportDirection::y ||
+                             d.value == SupportDirection::z;
+    const std::string_view inertia = translation ? "mass" : "inertia";
+    const Map a(*this, *n, m.Path(d.name), kSupportAxisKeys,
+                fmt::format("a support direction (a map with the keys {}, stiffness, damping)",
+                            inertia));
+    a.OnlyKeys({inertia, "stiffness", "damping"},
+               fmt::format("a support {} ({})", translation ? "translation" : "rotation",
+                           translation ? "mass [kg]" : "inertia [kg m^2]"));
+    SupportAxisSpec axis;
+    axis.direction = d.value;
+    axis.inertia = ReadNumber(a.Required(inertia), a.Path(inertia), Bound::positive);
+    if (const YAML::Node* k = a.Find("stiffness")) {
+      axis.stiffness = ReadNumber(*k, a.Path("stiffness"), Bound::non_negative);
+    }
+    if (const YAML::Node* c = a.Find("damping")) {
+      axis.damping = ReadNumber(*c, a.Path("damping"), Bound::non_negative);
+    }
+    axes.push_back(axis);
+  }
+  return axes;
 }
 
 OmegaProfile Reader::ReadOmegaProfile(const YAML::Node& node, const std::string& path) const {

@@ -36,6 +36,30 @@ struct Rotor {
   OmegaProfile omega_profile;
 };
 
+/// A direction the hub moves in on the airframe (`hub.support`), in the non-rotating frame:
+/// translations along the inertial x, y, z, then rotations through the hub centre about x
+/// (roll) and about the rolled y (pitch).
+enum class SupportDirection { x, y, z, roll, pitch };
+
+template <>
+struct NameTable<SupportDirection> {
+  static constexpr std::array<EnumName<SupportDirection>, 5> names = {
+      {{SupportDirection::x, "x"},
+       {SupportDirection::y, "y"},
+       {SupportDirection::z, "z"},
+       {SupportDirection::roll, "roll"},
+       {SupportDirection::pitch, "pitch"}}};
+};
+
+/// One direction of the hub's support: a mass (or moment of inertia) on a spring and a
+/// damper to the airframe. The mass is the support's alone: the blades bring their own.
+struct SupportAxisSpec {
+  SupportDirection direction = SupportDirection::x;
+  double inertia = 0.0;    ///< [kg] along x, y, z; [kg m^2] about roll, pitch
+  double stiffness = 0.0;  ///< [N/m] or [N m/rad]
+  double damping = 0.0;    ///< [N s/m] or [N m s/rad]
+};
+
 enum class HingeAxis { flap, lag, pitch };     ///< revolute about current y, z, x
 enum class RotateAxis { pitch, cone, sweep };  ///< rigid rotation (docs/case-file.md signs)
 
@@ -202,6 +226,9 @@ struct Case {
   std::vector<RootStep> root;
   BladeSpec blade;
   std::vector<ForceElementSpec> force_elements;
+  /// `hub.support`: the directions given, in the order x, y, z, roll, pitch; empty: the hub
+  /// is fixed and each blade is a system of its own.
+  std::vector<SupportAxisSpec> support;
   ModelOptions model;
 };
 

@@ -40,7 +40,7 @@ ChainJacobian EvaluateChainJacobian(const RootChain& chain, const HubMotion& hub
                                     const std::vector<double>& beta,
                                     const std::vector<double>& beta_d,
                                     const std::vector<double>& beta_dd, bool derivatives) {
-  const int nh = chain.hinge_count(), columns = derivatives ? 3 * nh : 0;
+  const int nj = static_cast<int>(beta.size()), columns = derivatives ? 3 * nj : 0;
   const ChainState<double> values = EvaluateChain<double>(chain, hub, beta, beta_d, beta_dd);
   ChainJacobian out;
   out.ffr = ValuesOf(values.ffr, columns);
@@ -49,7 +49,7 @@ ChainJacobian EvaluateChainJacobian(const RootChain& chain, const HubMotion& hub
     std::vector<Dual> b(beta.begin(), beta.end()), bd(beta_d.begin(), beta_d.end()),
         bdd(beta_dd.begin(), beta_dd.end());
     std::vector<Dual>* seeded[] = {&b, &bd, &bdd};
-    (*seeded[k / nh])[k % nh].derivatives()(0) = 1.0;
+    (*seeded[k / nj])[k % nj].derivatives()(0) = 1.0;
     const ChainState<Dual> pass = EvaluateChain<Dual>(chain, hub, b, bd, bdd);
     SetColumn(pass.ffr, k, &out.ffr);
     for (size_t i = 0; i < pass.bodies.size(); ++i) SetColumn(pass.bodies[i], k, &out.bodies[i]);

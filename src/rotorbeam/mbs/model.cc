@@ -98,7 +98,8 @@ Model BuildModel(const Case& c) {
   m.name = c.name;
   m.rotor = c.rotor;
   m.options = c.model;
-  m.chain = MakeRootChain(c.root);
+  m.chain = MakeRootChain(c.root, c.support);
+  m.support = c.support;
   const ZeroAnglePose pose = PoseAtZeroAngles(m.chain);
   m.R_HF = pose.R;
   m.p_HF = pose.p;

@@ -7,7 +7,9 @@
 // The root node is clamped to the floating frame (the FFR is the frame at the end of the
 // root chain), so the flexible DOFs are the full ones less the first 6. The blade's
 // generalized coordinates z ("free DOFs") are the flexible DOFs followed by the hinge angles
-// of its root chain: a banded block bordered by a few rows.
+// of its root chain: a banded block bordered by a few rows. With a hub support, the blades
+// share its coordinates s (`hub.support`'s directions): a blade's extended coordinates are
+// (z, s), the support's following the hinge angles.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -36,6 +38,7 @@ struct Model {
   ModelOptions options;
   RootChain chain;
   std::vector<ForceElement> force_elements;  ///< between the hub, the chain's frames, the blade
+  std::vector<SupportAxisSpec> support;      ///< the hub's support, as chain.support
   /// Pose of the FFR (blade root frame) in the hub frame H with all hinge angles zero: R_HF
   /// maps FFR components to H.
   Eigen::Matrix3d R_HF = Eigen::Matrix3d::Identity();
@@ -56,6 +59,11 @@ struct Model {
   int free_dofs() const { return flexible_dofs() + hinge_count(); }
   /// Index of hinge j's angle in z.
   int HingeIndex(int j) const { return flexible_dofs() + j; }
+  int support_count() const { return chain.support_count(); }
+  /// Size of a blade's extended coordinates (z, s).
+  int extended_dofs() const { return free_dofs() + support_count(); }
+  /// Index of support coordinate k in (z, s).
+  int SupportIndex(int k) const { return free_dofs() + k; }
   int blade_count() const { return rotor.blades; }
   /// Full index of element e's first DOF.
   static int ElementOffset(int e) { return 10 * e; }

@@ -5,9 +5,11 @@
 
 namespace rotorbeam {
 
-RootChain MakeRootChain(const std::vector<RootStep>& root) {
+RootChain MakeRootChain(const std::vector<RootStep>& root,
+                        const std::vector<SupportAxisSpec>& support) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   RootChain chain;
+  for (const SupportAxisSpec& a : support) chain.support.push_back(a.direction);
   int count[3] = {0, 0, 0};
   for (size_t i = 0; i < root.size(); ++i) {
     const RootStep& step = root[i];

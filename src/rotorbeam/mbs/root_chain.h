@@ -47,12 +47,18 @@ struct RootChain {
   std::vector<Step> steps;
   std::vector<ChainHinge> hinges;
   std::vector<ChainBody> bodies;
+  /// The hub support's directions (`hub.support`), upstream of the hub's spin and shared by
+  /// every blade; their coordinates follow the hinge angles among the joint variables.
+  std::vector<SupportDirection> support;
 
   int hinge_count() const { return static_cast<int>(hinges.size()); }
+  int support_count() const { return static_cast<int>(support.size()); }
+  int joint_count() const { return hinge_count() + support_count(); }
 };
 
-/// The chain of `root` (validated by the reader).
-RootChain MakeRootChain(const std::vector<RootStep>& root);
+/// The chain of `root` (validated by the reader) below the support's directions.
+RootChain MakeRootChain(const std::vector<RootStep>& root,
+                        const std::vector<SupportAxisSpec>& support = {});
 
 /// Kinematic state of one frame of the chain, in its own components.
 template <typename T>
@@ -60,8 +66,9 @@ struct ChainFrame {
   Vec3<T> omega, alpha, v, a, g;
   Mat3<T> R;  ///< orientation in the blade's hub frame (frame components -> hub components)
   Vec3<T> p;  ///< origin in the blade's hub frame [m]
-  /// Partial velocity of each joint variable: origin velocity t_j and angular velocity n_j
-  /// per unit rate (a hinge: its axis n_j, and t_j = n_j x (0 - o_j) for a point o_j on it).
+  /// Partial velocity of each joint variable, then of the hub's spin psi: origin velocity t_j
+  /// and angular velocity n_j per unit rate (a hinge: its axis n_j, and t_j = n_j x (0 - o_j)
+  /// for a point o_j on it).
   std::vector<Vec3<T>> t, n;
 };
 
@@ -69,6 +76,7 @@ template <typename T>
 struct ChainState {
   ChainFrame<T> ffr;                  ///< the blade's floating frame (end of the chain)
   std::vector<ChainFrame<T>> bodies;  ///< the frame each rigid body is fixed in
+  Vec3<T> hub_position = Vec3<T>::Zero();  ///< [m] the hub centre moved by the support, inertial
 };
 
 /// The hub's motion for one blade: it spins at omega (rate omega_dot) about +z; the blade
@@ -78,20 +86,28 @@ struct HubMotion {
   Eigen::Vector3d g_inertial = Eigen::Vector3d::Zero();
 };
 
-/// The chain's frames for hinge angles beta, rates beta_d and accelerations beta_dd.
+/// The chain's frames for joint values beta, rates beta_d and accelerations beta_dd: the hinge
+/// angles, then, if given (beta of joint_count() entries), the support's coordinates; without
+/// them (hinge_count() entries) the support is at rest.
+///
+/// The support comes first in the kinematics: from the airframe (at rest, inertial
+/// components), the translations along x, y, z, the roll and pitch rotations, then the hub's
+/// prescribed spin psi about its z, then the root steps.
 template <typename T>
 ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
                             const std::vector<T>& beta, const std::vector<T>& beta_d,
                             const std::vector<T>& beta_dd) {
+  const bool supported = static_cast<int>(beta.size()) > chain.hinge_count();
   ChainFrame<T> f;
-  f.omega = Vec3<T>(T(0), T(0), T(hub.omega));
-  f.alpha = Vec3<T>(T(0), T(0), T(hub.omega_dot));
+  f.omega = Vec3<T>::Zero();
+  f.alpha = Vec3<T>::Zero();
   f.v = Vec3<T>::Zero();
   f.a = Vec3<T>::Zero();
-  f.g = (RotZ(hub.psi).transpose() * hub.g_inertial).cast<T>();
+  f.g = hub.g_inertial.cast<T>();
   f.R = Mat3<T>::Identity();
   f.p = Vec3<T>::Zero();
-  f.t.assign(beta.size(), Vec3<T>::Zero());
+  const size_t spin = beta.size();
+  f.t.assign(spin + 1, Vec3<T>::Zero());
   f.n = f.t;
   ChainState<T> out;
   // Every vector turns into the child's components by R^T.
@@ -106,27 +122,57 @@ ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
     for (auto& n : x->n) n = Rt * n;
     x->R = x->R * R;
   };
+  // A revolute joint about n (fixed in parent and child) at angle b: omega_c = omega_p + n b',
+  // alpha_c = alpha_p + omega_p x n b' + n b''.
+  auto revolute = [&](const Vec3<T>& n, const T& b, const T& bd, const T& bdd) {
+    rotate(&f, RotationFromVector<T>(Vec3<T>(n * b)));
+    f.alpha += f.omega.cross(n * bd) + n * bdd;
+    f.omega += n * bd;
+  };
+  // The origin moved by d relative to the frame, at rate d_d and acceleration d_dd in it.
+  auto move = [&](const Vec3<T>& d, const Vec3<T>& d_d, const Vec3<T>& d_dd) {
+    f.v += f.omega.cross(d) + d_d;
+    f.a += f.alpha.cross(d) + f.omega.cross(f.omega.cross(d)) + T(2) * f.omega.cross(d_d) + d_dd;
+    for (size_t j = 0; j < f.t.size(); ++j) f.t[j] += f.n[j].cross(d);
+    f.p += f.R * d;
+  };
+  if (supported) {
+    for (size_t k = 0; k < chain.support.size(); ++k) {
+      const size_t j = chain.hinge_count() + k;
+      const SupportDirection d = chain.support[k];
+      const int axis = d == SupportDirection::x || d == SupportDirection::roll ? 0
+                       : d == SupportDirection::y || d == SupportDirection::pitch ? 1
+                                                                                  : 2;
+      const Vec3<T> e = Vec3<T>::Unit(axis);
+      if (d == SupportDirection::roll || d == SupportDirection::pitch) {
+        revolute(e, beta[j], beta_d[j], beta_dd[j]);
+        f.n[j] = e;  // t: the hub centre is on the axis
+      } else {
+        move(Vec3<T>(e * beta[j]), Vec3<T>(e * beta_d[j]), Vec3<T>(e * beta_dd[j]));
+        f.t[j] = e;
+      }
+    }
+  }
+  // The hub's spin, prescribed: a revolute joint about z without a variable of its own.
+  rotate(&f, RotZ(hub.psi).cast<T>());
+  const Vec3<T> z = Vec3<T>::UnitZ();
+  f.alpha += f.omega.cross(z * T(hub.omega)) + z * T(hub.omega_dot);
+  f.omega += z * T(hub.omega);
+  f.n[spin] = z;
+  out.hub_position = f.p;
+  f.R = Mat3<T>::Identity();  // poses are in the hub frame
+  f.p = Vec3<T>::Zero();
   for (const RootChain::Step& s : chain.steps) {
     switch (s.kind) {
-      case RootChain::Step::Kind::offset: {
-        const Vec3<T> d = s.offset.cast<T>();
-        f.v += f.omega.cross(d);
-        f.a += f.alpha.cross(d) + f.omega.cross(f.omega.cross(d));
-        for (size_t j = 0; j < f.t.size(); ++j) f.t[j] += f.n[j].cross(d);
-        f.p += f.R * d;
+      case RootChain::Step::Kind::offset:
+        move(s.offset.cast<T>(), Vec3<T>::Zero(), Vec3<T>::Zero());
         break;
-      }
       case RootChain::Step::Kind::rotate:
         rotate(&f, s.rotation.cast<T>());
         break;
       case RootChain::Step::Kind::hinge: {
         const Vec3<T> n = chain.hinges[s.index].axis.cast<T>();
-        const T& b = beta[s.index];
-        rotate(&f, RotationFromVector<T>(Vec3<T>(n * b)));
-        // The axis is the same in parent and child: omega_c = omega_p + n beta',
-        // alpha_c = alpha_p + omega_p x n beta' + n beta''.
-        f.alpha += f.omega.cross(n * beta_d[s.index]) + n * beta_dd[s.index];
-        f.omega += n * beta_d[s.index];
+        revolute(n, beta[s.index], beta_d[s.index], beta_dd[s.index]);
         f.n[s.index] = n;  // t: the origin is on the axis
         break;
       }

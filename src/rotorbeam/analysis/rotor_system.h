@@ -1,0 +1,56 @@
+#pragma once
+// The coupled rotor: every blade on its root chain and the hub on its support (`hub.support`),
+// one system in the rotor's coordinates
+//
+//   Z = (z_1, ..., z_N, s),
+//
+// each blade's generalized coordinates (blade_system.h) in turn, then the support's
+// coordinates s, one per direction. The blades load each other through the support: blade b's
+// equations are those of its extended coordinates (z_b, s) (EvaluateBlade), and the support's
+// rows add every blade's loads on s to the support's own mass, damper and spring,
+//
+//   M_s s'' + D_s s' + K_s s - m_s g . e = - sum_b h_s,b,
+//
+// with gravity on the support's masses along the translations (docs/equations.md, "Hub
+// support"). The matrices are the blades' banded blocks, bordered by their hinge rows and by
+// the support's rows and columns that every blade shares.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "rotorbeam/analysis/blade_system.h"
+
+namespace rotorbeam {
+
+/// Size of Z.
+int RotorDofs(const Model& model);
+/// Index of blade b's first coordinate in Z, and of the support's first.
+int BladeOffset(const Model& model, int blade);
+int SupportOffset(const Model& model);
+
+/// Blade b's extended coordinates (z_b, s) out of Z.
+Eigen::VectorXd BladeCoordinates(const Model& model, const Eigen::VectorXd& Z, int blade);
+
+/// The rotor's equations at one instant; `hub` is the drive of the hub (azimuth: the hub
+/// angle), each blade's azimuth follows from it.
+struct RotorEvaluation {
+  SparseMatrix K, D, M;  ///< empty unless Jacobians::all
+  Eigen::VectorXd residual;
+  std::vector<RootLoads> root_loads;  ///< per blade
+  std::vector<double> drive_torque;   ///< per blade [N m]
+};
+RotorEvaluation EvaluateRotor(const Model& model, const Eigen::VectorXd& Z,
+                              const Eigen::VectorXd& Zd, const Eigen::VectorXd& Zdd,
+                              const BladeDrive& hub, Jacobians jacobians);
+
+/// The support's energies: kinetic and potential (springs, gravity on its masses) [J].
+struct SupportEnergy {
+  double kinetic = 0, potential = 0;
+};
+SupportEnergy CalcSupportEnergy(const Model& model, const Eigen::VectorXd& s,
+                                const Eigen::VectorXd& s_d, double load_factor = 1.0);
+
+/// Where coordinate i of Z is, for messages: "blade 2, hinge lag", "support x".
+std::string DescribeRotorDof(const Model& model, int i);
+
+}  // namespace rotorbeam
