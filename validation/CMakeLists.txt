@@ -9,7 +9,7 @@ if(ROTORBEAM_TESTS)
   rotorbeam_test(validation_test
     SOURCES propeller_moment_test.cc cantilever_test.cc campbell_test.cc bent_axis_test.cc
             articulated_blade_test.cc simulation_test.cc structural_damping_test.cc
-            equilibrium_test.cc pitch_link_test.cc
+            equilibrium_test.cc pitch_link_test.cc hub_support_test.cc
     LIBS rotorbeam_reference rotorbeam_report)
 
   # The UH-60A case against the fan plot, its mesh convergence and surrogate sensitivity.

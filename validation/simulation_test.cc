@@ -69,6 +69,30 @@ TEST(Simulation, SpinUpStaysBoundedWithGeometricStiffnessAndDivergesWithout) {
   EXPECT_GT(std::abs(linear.blade.back().tip_displacement(1)), 1000 * peak);
 }
 
+// During the spin-up the hub's speed changes, so neither the energy nor the Jacobi integral
+// is conserved: the energy T + V grows by the drive's work, the integral of omega times the
+// drive torque (the spin's row of the equations). Over the ramp's first 6 s (to 60 % of
+// the final speed) T + V - W stays within 1e-4 of W (measured 3.5e-6): the trapezoidal
+// rule's O(h^2) error at 100 steps per second, on a smooth load. A drive torque missing a
+// term (a rigid body's, gravity's) would show at once: the work is 680 J.
+TEST(Simulation, TheEnergyOfASpinUpIsTheDrivesWork) {
+  const Case c = ReadCaseFile(SourceDir() + "/cases/spin_up.yaml");
+  SimulationOptions o;
+  o.from_equilibrium = false;
+  o.rho_inf = 1.0;
+  o.t_end = testing::kSanitized ? 2.0 : 6.0;
+  o.dt = 0.01;
+  SimulationResult r;
+  const Record rec = Integrate(BuildModel(c), o, &r);
+  ASSERT_TRUE(r.ok) << r.message;
+  const double work = rec.blade.back().drive_work;
+  EXPECT_GT(work, 0.0);
+  double drift = 0;
+  for (const BladeSample& b : rec.blade)
+    drift = std::max(drift, std::abs(b.energy.kinetic + b.energy.potential() - b.drive_work));
+  EXPECT_LT(drift, 1e-4 * work);
+}
+
 // A free vibration of the undamped articulated blade (hinges with springs, a rigid body,
 // gravity along the shaft) at rotor speed omega after a tip pulse: the Jacobi integral
 // T2 + V - T0 at every output time, 1000 periods of the lowest mode, relative to the

@@ -1,5 +1,6 @@
 #include "rotorbeam/analysis/rotor_system.h"
 
+#include <Eigen/SparseLU>
 #include <fmt/format.h>
 
 namespace rotorbeam {
@@ -111,6 +112,47 @@ SupportEnergy CalcSupportEnergy(const Model& model, const Eigen::VectorXd& s,
                        s(k);
   }
   return e;
+}
+
+RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start,
+                             const BladeDrive& hub) {
+  constexpr int kMaxIterations = 30;
+  const int n = RotorDofs(model), os = SupportOffset(model);
+  // The unknowns: every blade coordinate and the support directions held by a spring.
+  std::vector<int> unknown;
+  for (int i = 0; i < n; ++i)
+    if (i < os || model.support[i - os].stiffness > 0) unknown.push_back(i);
+  const int nu = static_cast<int>(unknown.size());
+  Eigen::SparseMatrix<double> P(n, nu);  // unknowns -> Z
+  for (int k = 0; k < nu; ++k) P.insert(unknown[k], k) = 1.0;
+  // Round-off floor of the correction: 1e-13 of the blade's size (m, rad).
+  const double floor = 1e-13 * std::max(model.axis_length, 1.0);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  RotorStatic out;
+  out.Z = start;
+  for (out.iterations = 1; out.iterations <= kMaxIterations; ++out.iterations) {
+    const RotorEvaluation e = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::all);
+    const SparseMatrix K = P.transpose() * e.K * P;
+    Eigen::SparseLU<SparseMatrix> lu(K);
+    if (lu.info() != Eigen::Success) {
+      out.message = "the rotor's stiffness matrix on its support is singular";
+      return out;
+    }
+    const Eigen::VectorXd dx = lu.solve(-(P.transpose() * e.residual));
+    if (!dx.allFinite()) {
+      out.message = "a non-finite correction of the rotor's static state";
+      return out;
+    }
+    out.Z += P * dx;
+    if (dx.lpNorm<Eigen::Infinity>() <= std::max(floor, 1e-11 * out.Z.lpNorm<Eigen::Infinity>())) {
+      out.converged = true;
+      return out;
+    }
+  }
+  out.message = fmt::format("Newton's method did not settle the rotor on its support in {} "
+                            "iterations",
+                            kMaxIterations);
+  return out;
 }
 
 std::string DescribeRotorDof(const Model& model, int i) {

@@ -50,6 +50,21 @@ struct SupportEnergy {
 SupportEnergy CalcSupportEnergy(const Model& model, const Eigen::VectorXd& s,
                                 const Eigen::VectorXd& s_d, double load_factor = 1.0);
 
+/// The rotor at rest in the hub frame at one instant (Z' = Z'' = 0): from `start` (the blades'
+/// equilibria with the support at zero), Newton's method on the whole rotor's residual gives
+/// the support's static deflection under the blades' loads and its weight, and the blades'
+/// change by it (a tilt turns gravity). Directions without a spring stay at zero (nothing
+/// holds them: the support starts at rest there). Where the blades' loads on the hub turn with
+/// the rotor (gravity in its plane, dissimilar blades, a single blade) this is the state of
+/// that instant only.
+struct RotorStatic {
+  bool converged = false;
+  Eigen::VectorXd Z;
+  int iterations = 0;
+  std::string message;  ///< why it failed
+};
+RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start, const BladeDrive& hub);
+
 /// Where coordinate i of Z is, for messages: "blade 2, hinge lag", "support x".
 std::string DescribeRotorDof(const Model& model, int i);
 

@@ -20,23 +20,65 @@ struct AlphaParameters {
         beta(0.25 * (gamma + 0.5) * (gamma + 0.5)) {}
 };
 
-// One blade's state: z, z', z'' and the algorithmic acceleration a.
-struct BladeState {
-  Eigen::VectorXd z, zd, zdd, a;
-  RootLoads root_loads;
-};
-
-BladeDrive DriveAt(const Model& model, int blade, double t) {
+// The hub's drive at time t (azimuth: the hub angle).
+BladeDrive HubDriveAt(const Model& model, double t) {
   const HubRotation h = HubRotationAt(model.rotor, t);
   BladeDrive d;
   d.omega = h.omega;
   d.omega_dot = h.omega_dot;
-  d.azimuth = h.psi + BladeAzimuth(model, blade);
+  d.azimuth = h.psi;
   d.time = t;
   return d;
 }
 
-// The iteration matrix of one blade, factorized, and the step size it was made for.
+BladeDrive BladeDriveAt(const Model& model, int blade, double t) {
+  BladeDrive d = HubDriveAt(model, t);
+  d.azimuth += BladeAzimuth(model, blade);
+  return d;
+}
+
+// What one integrator advances: one blade on a fixed hub (x = z) or the rotor on its
+// support (x = Z). Its equations at (x, x', x'', t), with the iteration matrix's parts when
+// asked, and the coordinate a message names.
+class System {
+ public:
+  System(const Model& model, int blade) : model_(model), blade_(blade) {}
+  int size() const { return blade_ < 0 ? RotorDofs(model_) : model_.free_dofs(); }
+  int blades() const { return blade_ < 0 ? model_.blade_count() : 1; }
+  RotorEvaluation Evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                           const Eigen::VectorXd& xdd, double t, Jacobians j) const {
+    if (blade_ < 0) return EvaluateRotor(model_, x, xd, xdd, HubDriveAt(model_, t), j);
+    Linearization lin = EvaluateBlade(model_, x, xd, xdd, BladeDriveAt(model_, blade_, t), j);
+    RotorEvaluation e;
+    e.K = std::move(lin.K);
+    e.D = std::move(lin.D);
+    e.M = std::move(lin.M);
+    e.residual = std::move(lin.residual);
+    e.root_loads = {lin.root_loads};
+    e.drive_torque = {lin.drive_torque};
+    return e;
+  }
+  std::string Describe(const Eigen::VectorXd& v) const {
+    if (blade_ >= 0) return FirstNonFinite(model_, v);
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v(i))) return DescribeRotorDof(model_, static_cast<int>(i));
+    return {};
+  }
+
+ private:
+  const Model& model_;
+  int blade_;  // -1: the coupled rotor
+};
+
+// A system's state: x, x', x'' and the algorithmic acceleration a; per blade its root loads,
+// drive torque and the drive's work so far.
+struct State {
+  Eigen::VectorXd x, xd, xdd, a;
+  std::vector<RootLoads> root_loads;
+  std::vector<double> drive_torque, drive_work;
+};
+
+// The iteration matrix of one system, factorized, and the step size it was made for.
 struct Iteration {
   Eigen::SparseLU<SparseMatrix> lu;
   double h = 0;
@@ -51,59 +93,66 @@ class Integrator {
     floor_ = 1e-14 * std::max(model.axis_length, 1.0);
   }
 
-  // Advances one blade from t to t + h; false when Newton fails.
-  bool Step(int blade, double t, double h, BladeState* s, Iteration* it, SimulationResult* res) {
+  // Advances one system from t to t + h; false when Newton fails.
+  bool Step(const System& sys, double t, double h, State* s, Iteration* it,
+            SimulationResult* res) {
     const double c = (1 - p_.alpha_f) / (1 - p_.alpha_m);
     const double beta_p = h * h * p_.beta * c, gamma_p = h * p_.gamma * c;
-    const BladeDrive drive = DriveAt(model_, blade, t + h);
-    // z and z' as functions of the unknown x = z''_{n+1}.
-    const Eigen::VectorXd a_base = (p_.alpha_f * s->zdd - p_.alpha_m * s->a) / (1 - p_.alpha_m);
-    const Eigen::VectorXd z_base = s->z + h * s->zd + h * h * (0.5 - p_.beta) * s->a +
+    // x and x' as functions of the unknown y = x''_{n+1}.
+    const Eigen::VectorXd a_base = (p_.alpha_f * s->xdd - p_.alpha_m * s->a) / (1 - p_.alpha_m);
+    const Eigen::VectorXd x_base = s->x + h * s->xd + h * h * (0.5 - p_.beta) * s->a +
                                    h * h * p_.beta * a_base;
-    const Eigen::VectorXd zd_base = s->zd + h * (1 - p_.gamma) * s->a + h * p_.gamma * a_base;
-    Eigen::VectorXd x = s->zdd;
+    const Eigen::VectorXd xd_base = s->xd + h * (1 - p_.gamma) * s->a + h * p_.gamma * a_base;
+    Eigen::VectorXd y = s->xdd;
     bool fresh = false;
     double previous = 0;
     for (int k = 0; k < opt_.max_iterations; ++k) {
-      const Eigen::VectorXd z = z_base + beta_p * x, zd = zd_base + gamma_p * x;
+      const Eigen::VectorXd x = x_base + beta_p * y, xd = xd_base + gamma_p * y;
       const bool refresh = !it->valid || it->h != h || (k >= 6 && !fresh);
-      const Linearization lin =
-          EvaluateBlade(model_, z, zd, x, drive, refresh ? Jacobians::all : Jacobians::none);
+      const RotorEvaluation e =
+          sys.Evaluate(x, xd, y, t + h, refresh ? Jacobians::all : Jacobians::none);
       ++res->iterations;
-      if (!lin.residual.allFinite()) {
+      if (!e.residual.allFinite()) {
         nonfinite_ = fmt::format("a non-finite value (NaN or inf) in the equations at {}",
-                                 FirstNonFinite(model_, lin.residual));
+                                 sys.Describe(e.residual));
         return false;
       }
       if (refresh) {
-        const SparseMatrix S = lin.M + gamma_p * lin.D + beta_p * lin.K;
+        const SparseMatrix S = e.M + gamma_p * e.D + beta_p * e.K;
         it->lu.compute(S);
         if (it->lu.info() != Eigen::Success) return false;
         it->h = h;
         it->valid = fresh = true;
         ++res->factorizations;
       }
-      const Eigen::VectorXd dx = it->lu.solve(-lin.residual);
-      if (!dx.allFinite()) {
+      const Eigen::VectorXd dy = it->lu.solve(-e.residual);
+      if (!dy.allFinite()) {
         nonfinite_ = fmt::format("a non-finite Newton correction at {} (singular iteration matrix?)",
-                                 FirstNonFinite(model_, dx));
+                                 sys.Describe(dy));
         return false;
       }
-      x += dx;
-      const double dz = beta_p * dx.lpNorm<Eigen::Infinity>();
-      // Converged when the error left is below 1e-8 of the step's change of z: a relative
+      y += dy;
+      const double dx = beta_p * dy.lpNorm<Eigen::Infinity>();
+      // Converged when the error left is below 1e-8 of the step's change of x: a relative
       // test, since the simplified Newton's error has one sign from step to step and would
       // otherwise accumulate (in the energy, for instance) over long runs.
       const double tol =
-          std::max(1e-8 * (z_base + beta_p * x - s->z).lpNorm<Eigen::Infinity>(), floor_);
-      s->root_loads = lin.root_loads;
-      // Linear convergence at the rate rho leaves an error of about dz rho / (1 - rho).
-      const double rho = k > 0 && previous > 0 ? dz / previous : 1.0;
-      if (dz <= tol || (rho < 0.5 && dz * rho / (1 - rho) <= tol)) {
-        s->z = z_base + beta_p * x;
-        s->zd = zd_base + gamma_p * x;
-        s->a = a_base + c * x;
-        s->zdd = x;
+          std::max(1e-8 * (x_base + beta_p * y - s->x).lpNorm<Eigen::Infinity>(), floor_);
+      // Linear convergence at the rate rho leaves an error of about dx rho / (1 - rho).
+      const double rho = k > 0 && previous > 0 ? dx / previous : 1.0;
+      if (dx <= tol || (rho < 0.5 && dx * rho / (1 - rho) <= tol)) {
+        s->x = x_base + beta_p * y;
+        s->xd = xd_base + gamma_p * y;
+        s->a = a_base + c * y;
+        s->xdd = y;
+        // The drive's work by the trapezoidal rule over the step.
+        const double w0 = HubRotationAt(model_.rotor, t).omega,
+                     w1 = HubRotationAt(model_.rotor, t + h).omega;
+        for (int b = 0; b < sys.blades(); ++b) {
+          s->drive_work[b] += 0.5 * h * (w0 * s->drive_torque[b] + w1 * e.drive_torque[b]);
+        }
+        s->root_loads = e.root_loads;
+        s->drive_torque = e.drive_torque;
         return true;
       }
       // Slow contraction: an old matrix is refreshed; with a fresh one, divergence fails.
@@ -111,7 +160,7 @@ class Integrator {
         if (fresh && rho > 1) return false;
         if (!fresh) it->valid = false;
       }
-      previous = dz;
+      previous = dx;
     }
     return false;
   }
@@ -120,16 +169,16 @@ class Integrator {
   const std::string& nonfinite() const { return nonfinite_; }
 
   // Advances by h, halving where Newton fails.
-  bool Advance(int blade, double t, double h, int depth, BladeState* s, Iteration* it,
+  bool Advance(const System& sys, double t, double h, int depth, State* s, Iteration* it,
                SimulationResult* res) {
-    const BladeState saved = *s;
+    const State saved = *s;
     ++res->steps;
-    if (Step(blade, t, h, s, it, res)) return true;
+    if (Step(sys, t, h, s, it, res)) return true;
     *s = saved;
     it->valid = false;
     if (depth >= opt_.max_halvings) return false;
-    return Advance(blade, t, 0.5 * h, depth + 1, s, it, res) &&
-           Advance(blade, t + 0.5 * h, 0.5 * h, depth + 1, s, it, res);
+    return Advance(sys, t, 0.5 * h, depth + 1, s, it, res) &&
+           Advance(sys, t + 0.5 * h, 0.5 * h, depth + 1, s, it, res);
   }
 
  private:
@@ -140,14 +189,64 @@ class Integrator {
   std::string nonfinite_;  // set when a step met NaN or inf, and where
 };
 
-BladeSample Sample(const Model& model, int blade, double t, const BladeState& s) {
+// Blade b's sample from its (extended) coordinates; k indexes the state's per-blade entries.
+BladeSample Sample(const Model& model, int blade, double t, const Eigen::VectorXd& z,
+                   const Eigen::VectorXd& zd, const State& s, int k) {
   BladeSample b;
-  b.hinges = s.z.tail(model.hinge_count());
-  b.tip_displacement = TipDisplacement(model, s.z);
-  b.tip_elastic_twist = TipElasticTwist(model, s.z);
-  b.energy = CalcBladeEnergy(model, s.z, s.zd, DriveAt(model, blade, t));
-  b.root_loads = s.root_loads;
+  b.hinges = z.segment(model.flexible_dofs(), model.hinge_count());
+  b.tip_displacement = TipDisplacement(model, z);
+  b.tip_elastic_twist = TipElasticTwist(model, z);
+  b.energy = CalcBladeEnergy(model, z, zd, BladeDriveAt(model, blade, t));
+  b.root_loads = s.root_loads[k];
+  b.drive_torque = s.drive_torque[k];
+  b.drive_work = s.drive_work[k];
   return b;
+}
+
+// The system's initial state: at rest in the hub frame, at the equilibrium (the blades' and,
+// on a support, the rotor's static state) or undeformed, with the accelerations that the
+// equations give there. False (and the message) when there is none.
+bool Start(const Model& model, const System& sys, int blade, const SimulationOptions& opt,
+           State* s, std::string* message) {
+  const int n = sys.size(), nz = model.free_dofs();
+  s->x = Eigen::VectorXd::Zero(n);
+  s->xd = Eigen::VectorXd::Zero(n);
+  if (opt.from_equilibrium) {
+    const double omega0 = HubRotationAt(model.rotor, 0.0).omega;
+    for (int b = blade < 0 ? 0 : blade; b < (blade < 0 ? model.blade_count() : blade + 1); ++b) {
+      EquilibriumOptions eo = opt.equilibrium;
+      eo.blade = b;
+      const EquilibriumResult eq = SolveEquilibrium(model, omega0, eo);
+      if (!eq.converged) {
+        *message = "simulate: no equilibrium to start from: " + eq.message;
+        return false;
+      }
+      s->x.segment(blade < 0 ? BladeOffset(model, b) : 0, nz) = eq.q;
+    }
+    if (blade < 0) {
+      const RotorStatic st = SolveRotorStatic(model, s->x, HubDriveAt(model, 0.0));
+      if (!st.converged) {
+        *message = "simulate: no static state of the rotor on its support to start from: " +
+                   st.message;
+        return false;
+      }
+      s->x = st.Z;
+    }
+  }
+  // The initial accelerations: R is linear in x'', M x''_0 = -R(x_0, x'_0, 0).
+  const RotorEvaluation e =
+      sys.Evaluate(s->x, s->xd, Eigen::VectorXd::Zero(n), 0.0, Jacobians::all);
+  Eigen::SparseLU<SparseMatrix> lu(e.M);
+  if (lu.info() != Eigen::Success) {
+    *message = "simulate: the mass matrix is singular";
+    return false;
+  }
+  s->xdd = lu.solve(-e.residual);
+  s->a = s->xdd;
+  s->root_loads = e.root_loads;
+  s->drive_torque = e.drive_torque;
+  s->drive_work.assign(sys.blades(), 0.0);
+  return true;
 }
 
 }  // namespace
@@ -156,36 +255,18 @@ SimulationResult Simulate(const Model& model, const SimulationOptions& opt,
                           const std::function<void(const SimulationSample&)>& sink,
                           const std::function<bool()>& keep_going) {
   SimulationResult res;
-  const int nb = model.blade_count(), n = model.free_dofs();
-  std::vector<BladeState> states(nb);
-  std::vector<Iteration> iterations(nb);
-  const double omega0 = HubRotationAt(model.rotor, 0.0).omega;
-  for (int b = 0; b < nb; ++b) {
-    BladeState& s = states[b];
-    s.z = Eigen::VectorXd::Zero(n);
-    s.zd = Eigen::VectorXd::Zero(n);
-    if (opt.from_equilibrium) {
-      EquilibriumOptions eo = opt.equilibrium;
-      eo.blade = b;
-      const EquilibriumResult eq = SolveEquilibrium(model, omega0, eo);
-      if (!eq.converged) {
-        res.message = "simulate: no equilibrium to start from: " + eq.message;
-        return res;
-      }
-      s.z = eq.q;
-    }
-    // The initial accelerations: R is linear in z'', M z''_0 = -R(z_0, z'_0, 0).
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-    const Linearization lin =
-        EvaluateBlade(model, s.z, s.zd, zero, DriveAt(model, b, 0.0), Jacobians::all);
-    Eigen::SparseLU<SparseMatrix> lu(lin.M);
-    if (lu.info() != Eigen::Success) {
-      res.message = "simulate: the mass matrix is singular";
+  const int nb = model.blade_count(), ns = model.support_count();
+  const bool coupled = ns > 0;
+  // On a fixed hub one system per blade; on a support one for the rotor.
+  std::vector<System> systems;
+  for (int b = 0; b < (coupled ? 1 : nb); ++b) systems.emplace_back(model, coupled ? -1 : b);
+  std::vector<State> states(systems.size());
+  std::vector<Iteration> iterations(systems.size());
+  for (size_t k = 0; k < systems.size(); ++k) {
+    if (!Start(model, systems[k], coupled ? -1 : static_cast<int>(k), opt, &states[k],
+               &res.message)) {
       return res;
     }
-    s.zdd = lu.solve(-lin.residual);
-    s.a = s.zdd;
-    s.root_loads = lin.root_loads;
   }
   const auto emit = [&](double t) {
     SimulationSample out;
@@ -193,7 +274,19 @@ SimulationResult Simulate(const Model& model, const SimulationOptions& opt,
     const HubRotation hub = HubRotationAt(model.rotor, t);
     out.psi = hub.psi;
     out.omega = hub.omega;
-    for (int b = 0; b < nb; ++b) out.blades.push_back(Sample(model, b, t, states[b]));
+    if (coupled) {
+      const State& s = states[0];
+      for (int b = 0; b < nb; ++b) {
+        out.blades.push_back(Sample(model, b, t, BladeCoordinates(model, s.x, b),
+                                    BladeCoordinates(model, s.xd, b), s, b));
+      }
+      out.support = s.x.tail(ns);
+      out.support_rate = s.xd.tail(ns);
+      out.support_energy = CalcSupportEnergy(model, out.support, out.support_rate);
+    } else {
+      for (int b = 0; b < nb; ++b)
+        out.blades.push_back(Sample(model, b, t, states[b].x, states[b].xd, states[b], 0));
+    }
     sink(out);
   };
   emit(0.0);
@@ -203,13 +296,13 @@ SimulationResult Simulate(const Model& model, const SimulationOptions& opt,
   for (long i = 0; i < outputs; ++i) {
     for (int k = 0; k < opt.substeps; ++k) {
       const double t = i * opt.dt + k * h;
-      for (int b = 0; b < nb; ++b) {
-        if (!integrator.Advance(b, t, h, 0, &states[b], &iterations[b], &res)) {
+      for (size_t b = 0; b < systems.size(); ++b) {
+        if (!integrator.Advance(systems[b], t, h, 0, &states[b], &iterations[b], &res)) {
           res.t_reached = t;
           res.message = fmt::format(
               "simulate: Newton's method did not converge at t = {:.6g} s{} even with the step "
               "halved {} times{}",
-              t, nb > 1 ? fmt::format(" (blade {})", b + 1) : "", opt.max_halvings,
+              t, !coupled && nb > 1 ? fmt::format(" (blade {})", b + 1) : "", opt.max_halvings,
               integrator.nonfinite().empty() ? "" : "; last: " + integrator.nonfinite());
           return res;
         }

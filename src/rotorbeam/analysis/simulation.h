@@ -1,8 +1,8 @@
 #pragma once
 // Time integration of the rotor (docs/equations.md, "Time integration"): the generalized-alpha method of
 // Chung and Hulbert (1993) in the form of Arnold and Bruls (2007) for the nonlinear
-// equations R(z, z', z'', t) = 0 of each blade (blade_system.h), the hub's rotation
-// prescribed (`rotor.omega_profile`). Each step solves for z''_{n+1} by Newton's method with
+// equations R(z, z', z'', t) = 0 of each blade (blade_system.h), or, on a hub support, of the
+// coupled rotor (rotor_system.h), the hub's rotation prescribed (`rotor.omega_profile`). Each step solves for z''_{n+1} by Newton's method with
 // the iteration matrix M + gamma' D + beta' K, which is kept (and its sparse LU factorization)
 // over steps while Newton converges fast, and refreshed when it does not.
 
@@ -13,6 +13,7 @@
 
 #include "rotorbeam/analysis/blade_energy.h"
 #include "rotorbeam/analysis/equilibrium.h"
+#include "rotorbeam/analysis/rotor_system.h"
 
 namespace rotorbeam {
 
@@ -33,6 +34,8 @@ struct BladeSample {
   double tip_elastic_twist = 0;                                ///< [rad]
   BladeEnergy energy;
   RootLoads root_loads;
+  double drive_torque = 0;  ///< [N m] the blade's share of the shaft torque (blade_system.h)
+  double drive_work = 0;    ///< [J] its integral of omega * drive_torque since t = 0
 };
 
 struct SimulationSample {
@@ -40,6 +43,10 @@ struct SimulationSample {
   double psi = 0;    ///< hub angle [rad]
   double omega = 0;  ///< hub speed [rad/s]
   std::vector<BladeSample> blades;
+  /// On a hub support: its coordinates s and rates [m, rad; m/s, rad/s] (Model::support's
+  /// order) and energies; empty without one.
+  Eigen::VectorXd support, support_rate;
+  SupportEnergy support_energy;
 };
 
 struct SimulationResult {

@@ -1,0 +1,123 @@
+// The rotor on a hub support (`hub.support`), integrated as one system by `simulate`:
+// an unbalanced rotor's whirl against the forced response of a mass on isotropic springs,
+// and the energy balance of the coupled rotor (total energy less the drive's work).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "rotorbeam/analysis/simulation.h"
+#include "support/sanitized.h"
+#include "support/test_cases.h"
+
+namespace rotorbeam {
+namespace {
+
+std::vector<SimulationSample> Record(const Model& m, const SimulationOptions& o) {
+  std::vector<SimulationSample> out;
+  const SimulationResult r = Simulate(m, o, [&](const SimulationSample& s) { out.push_back(s); });
+  EXPECT_TRUE(r.ok) << r.message;
+  return out;
+}
+
+// The rotor's energy less the drive's work: constant for an undamped rotor.
+double EnergyLessDriveWork(const SimulationSample& s) {
+  double e = s.support_energy.kinetic + s.support_energy.potential;
+  for (const BladeSample& b : s.blades) e += b.energy.kinetic + b.energy.potential() - b.drive_work;
+  return e;
+}
+
+// One blade, so stiff that it is rigid (its lowest bending frequency is ~100 times the
+// support's), clamped at the hub centre, on an undamped isotropic support. The blade's
+// centrifugal force F = m_b Omega^2 L/2 turns with it, so the hub is a mass m = m_s + m_b on
+// springs k under a rotating force: m x'' + k x = F cos(Omega t), m y'' + k y = F sin(Omega t).
+// From the static state at t = 0 (x = F/k, at rest):
+//   x = A cos(Omega t) + (F/k - A) cos(w t),  y = A sin(Omega t) - A (Omega/w) sin(w t),
+// A = F / (k - m Omega^2), w^2 = k/m. The support's coordinates are exact (a sliding joint
+// has no geometric nonlinearity), so the difference is the integrator's phase error,
+// (w h)^2/12 per radian: 5 periods at 400 steps each leave ~1e-3 of the amplitude, held to
+// 5e-3. The energy less the drive's work: the trapezoidal rule's O(h^2) error of it
+// (halving h quarters it), 1e-4 of the drive's work at these steps, held to 2e-4.
+TEST(HubSupport, AnUnbalancedRotorWhirlsAsAMassOnSpringsUnderARotatingForce) {
+  testing::UniformBeam b;
+  b.length = 2.0;
+  b.I00 = 1.0;
+  b.EA = 1e12;
+  b.EI_flap = b.EI_lag = 1e10;
+  b.GJ = 1e8;
+  b.I20 = b.I02 = 1e-4;
+  b.elements = 4;
+  const double omega = 20.0, m_s = 98.0, k = 1.0e5;
+  Case c = testing::UniformBeamCase(b, omega);
+  c.support = {{SupportDirection::x, m_s, k, 0.0}, {SupportDirection::y, m_s, k, 0.0}};
+  const Model model = BuildModel(c);
+  const double m_b = b.I00 * b.length, m = m_s + m_b, F = m_b * omega * omega * b.length / 2;
+  const double w = std::sqrt(k / m), A = F / (k - m * omega * omega);
+  SimulationOptions o;
+  o.rho_inf = 1.0;
+  const double period = 2 * std::numbers::pi / w;
+  o.dt = period / 400;
+  o.t_end = 5 * period;
+  const std::vector<SimulationSample> rec = Record(model, o);
+  ASSERT_EQ(rec.front().support.size(), 2);
+  double error = 0;
+  for (const SimulationSample& s : rec) {
+    const double x = A * std::cos(omega * s.t) + (F / k - A) * std::cos(w * s.t);
+    const double y = A * std::sin(omega * s.t) - A * (omega / w) * std::sin(w * s.t);
+    error = std::max({error, std::abs(s.support(0) - x), std::abs(s.support(1) - y)});
+  }
+  EXPECT_NEAR(rec.front().support(0), F / k, 1e-6 * F / k);  // the static start
+  EXPECT_LT(error, 5e-3 * std::abs(A));
+  // and the energy balance: the drive feeds the whirl
+  double range = 0;
+  for (const SimulationSample& s : rec)
+    range = std::max(range, std::abs(s.blades[0].drive_work));
+  EXPECT_GT(range, 0.0);
+  for (const SimulationSample& s : rec)
+    EXPECT_NEAR(EnergyLessDriveWork(s), EnergyLessDriveWork(rec.front()), 2e-4 * range) << s.t;
+}
+
+// Three articulated blades (flap, lag and pitch hinges with springs, a rigid body) on an
+// undamped support in all five directions, at constant speed, with gravity in the rotor plane
+// (a wind turbine's): from the static state at t = 0 each blade's weight turns with it, a
+// 1/rev load that sets blades and support moving. The energy of blades and support less the
+// drive's work is constant; measured 1.5e-7 of the work over 0.5 s (15 000 steps of 0.5 ms
+// would pile up Newton's tolerance, 1e-8 of each step's change, to ~1e-6 at most), held to
+// 1e-5. The load is smooth: a pulse would excite elastic modes far above 1/h, whose share of
+// the drive's power the trapezoidal sum of its work does not resolve.
+TEST(HubSupport, TheCoupledRotorsEnergyChangesByTheDrivesWork) {
+  Case c = testing::ArticulatedBladeCase(30.0);
+  c.rotor.blades = 3;
+  c.rotor.gravity = Eigen::Vector3d(-9.81, 0, 0);
+  c.model.structural_damping = {};
+  for (RootStep& s : c.root) s.damping = 0.0;
+  c.blade.mesh.elements = 4;
+  c.support = {{SupportDirection::x, 40.0, 2.0e5, 0.0},
+               {SupportDirection::y, 55.0, 1.5e5, 0.0},
+               {SupportDirection::z, 60.0, 4.0e5, 0.0},
+               {SupportDirection::roll, 3.0, 8.0e4, 0.0},
+               {SupportDirection::pitch, 4.0, 6.0e4, 0.0}};
+  const Model model = BuildModel(c);
+  SimulationOptions o;
+  o.rho_inf = 1.0;
+  o.dt = 5e-4;
+  o.t_end = testing::kSanitized ? 0.1 : 0.5;
+  const std::vector<SimulationSample> rec = Record(model, o);
+  ASSERT_FALSE(rec.empty());
+  double work = 0, support = 0;
+  for (const SimulationSample& s : rec) {
+    for (const BladeSample& b : s.blades) work = std::max(work, std::abs(b.drive_work));
+    support = std::max(support, s.support.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(work, 1.0);        // [J]
+  EXPECT_GT(support, 1e-3);    // [m, rad]: the support moves
+  const double e0 = EnergyLessDriveWork(rec.front());
+  double drift = 0;
+  for (const SimulationSample& s : rec) drift = std::max(drift, std::abs(EnergyLessDriveWork(s) - e0));
+  EXPECT_LT(drift, 1e-5 * work);
+}
+
+}  // namespace
+}  // namespace rotorbeam
