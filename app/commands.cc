@@ -15,6 +15,7 @@
 #include "rotorbeam/analysis/equilibrium_summary.h"
 #include "rotorbeam/analysis/modes.h"
 #include "rotorbeam/analysis/numerical_health.h"
+#include "rotorbeam/analysis/rotor_system.h"
 #include "rotorbeam/io/atomic_file.h"
 #include "rotorbeam/io/case_reader.h"
 #include "rotorbeam/io/provenance.h"
@@ -111,7 +112,7 @@ int RunEquilibrium(const std::string& path, const AnalysisOptions& opt) {
   const Case c = LoadCase(path, opt);
   const Model m = BuildModel(c);
   const std::vector<std::string> warnings = WarnIfUnhealthy(c, m);
-  const EquilibriumResult eq = SolveEquilibrium(m, c.rotor.omega, NewtonOptions(opt));
+  const EquilibriumResult eq = SolveReportedEquilibrium(m, c.rotor.omega, NewtonOptions(opt));
   if (!eq.converged) {
     std::cerr << "rotorbeam: " << eq.message << "\n";
     return 1;
@@ -136,6 +137,7 @@ int RunEquilibrium(const std::string& path, const AnalysisOptions& opt) {
 
 int RunModes(const std::string& path, const AnalysisOptions& opt) {
   const Case c = LoadCase(path, opt);
+  RequireFixedHub(c, "modes");
   const Model m = BuildModel(c);
   const std::vector<std::string> warnings = WarnIfUnhealthy(c, m);
   const std::vector<EquilibriumResult> eqs =
@@ -191,6 +193,7 @@ int RunCampbell(const std::string& path, const AnalysisOptions& opt,
 }
 
 int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt) {
+  RequireFixedHub(c, "campbell");
   const std::vector<double> omega = ParseRange(
       copt.omega_range.empty() ? fmt::format("0:{}:11", c.rotor.omega) : copt.omega_range,
       {.name = "--omega-range", .unit = "rad/s, COUNT >= 2", .lo = 0, .hi = 1e6, .ascending = true,

@@ -19,6 +19,7 @@ std::string FormatEquilibrium(const EquilibriumSummary& s) {
   out += fmt::format("  root moment (FFR) [N m]:     {: .6e} {: .6e} {: .6e}\n",
                      s.root_loads.moment(0), s.root_loads.moment(1), s.root_loads.moment(2));
   for (const auto& [name, value] : s.hinges_deg) out += fmt::format("  {}: {:.6f}\n", name, value);
+  for (const auto& [name, value] : s.support) out += fmt::format("  support {}: {: .6e}\n", name, value);
   for (const ForceElementReport& f : s.force_elements) {
     if (f.type == ForceElementSpec::Type::spring_damper) {
       out += fmt::format("  {} ({}): elongation {: .6e} m, force {: .6e} N\n", f.name,

@@ -63,12 +63,15 @@ int RunSimulate(const std::string& path, const AnalysisOptions& opt, const Simul
   const auto start = std::chrono::steady_clock::now();
   auto last = start;
   const bool progress = !opt.quiet && ::isatty(2);
-  double first_jacobi = 0, last_jacobi = 0;
+  // The conserved energy said on the console: on a fixed hub blade 1's Jacobi integral
+  // (conserved at constant speed), on a support the rotor's energy less the drive's work.
+  const bool coupled = m.support_count() > 0;
+  double first_energy = 0, last_energy = 0;
   const auto sink = [&](const SimulationSample& s) {
-    if (csv) csv->Write(TimeSeriesRow(s));
+    if (csv) csv->Write(TimeSeriesRow(m, s));
     if (json) json->Add(s);
-    last_jacobi = s.blades.front().energy.jacobi();
-    if (s.t == 0.0) first_jacobi = last_jacobi;
+    last_energy = coupled ? s.EnergyLessDriveWork() : s.blades.front().energy.jacobi();
+    if (s.t == 0.0) first_energy = last_energy;
     const auto now = std::chrono::steady_clock::now();
     if (progress && now - start > std::chrono::seconds(1) &&
         now - last > std::chrono::milliseconds(500)) {
@@ -101,14 +104,16 @@ int RunSimulate(const std::string& path, const AnalysisOptions& opt, const Simul
   if (!opt.quiet) {
     (opt.json == "-" ? std::cerr : std::cout) << fmt::format(
         "simulate {}{}: t = 0 .. {:.6g} s, {} steps, {} Newton iterations, {} factorizations, "
-        "{:.3g} s wall ({:.3g} x real time)\n  Jacobi integral T2 + V - T0 of blade 1: {:.10g} J "
-        "at t = 0, {:.10g} J at the end\n",
+        "{:.3g} s wall ({:.3g} x real time)\n  {}: {:.10g} J at t = 0, {:.10g} J at the end\n",
         c.name,
         modal ? fmt::format(" (modal model, {} modes per blade, setup {:.3g} s)", modal->modes,
                             setup)
               : "",
         r.t_reached, r.steps, r.iterations, r.factorizations, wall,
-        wall > 0 ? r.t_reached / wall : 0.0, first_jacobi, last_jacobi);
+        wall > 0 ? r.t_reached / wall : 0.0,
+        coupled ? "energy of blades and support less the drive's work"
+                : "Jacobi integral T2 + V - T0 of blade 1",
+        first_energy, last_energy);
   }
   if (!r.ok) {
     std::cerr << "rotorbeam: " << r.message << (r.t_reached > 0 ? " (the output up to there is kept, marked incomplete)" : "") << "\n";

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "interrupt.h"
 #include "plotting.h"
+#include "rotorbeam/analysis/rotor_system.h"
 #include "rotorbeam/analysis/sweep.h"
 #include "rotorbeam/io/atomic_file.h"
 #include "rotorbeam/report/result_json.h"
@@ -106,6 +107,7 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
             : ParseRange(sopt.omega_range, {.name = "--omega-range", .unit = "rad/s", .lo = 0,
                                             .hi = 1e6, .max_count = kMaxPoints});
   Case c = LoadCase(path, opt);
+  RequireFixedHub(c, "sweep");
   const std::vector<std::string> warnings = WarnIfUnhealthy(c, BuildModel(c));
   SweepRequest request;
   request.parameter = pitch ? SweepParameter::pitch : SweepParameter::omega;

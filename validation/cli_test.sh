@@ -293,6 +293,36 @@ expect_exit 2 "simulate --model modal --from undeformed" "$exe" simulate \
     "$work/constant_speed.yaml" --model modal --from undeformed
 expect_exit 2 "simulate bad --model" "$exe" simulate "$src/cases/spin_up.yaml" --model reduced
 
+# 8c. A rotor on a hub support: simulate integrates blades and support (the support's series
+# and the energy balance in the JSON and the CSV); equilibrium reports the support's static
+# deflection; the analyses of blades on a fixed hub and the modal model refuse it (exit 2,
+# hub.support named).
+if expect_exit 0 "simulate on a hub support" "$exe" simulate "$src/cases/hub_support.yaml" \
+    --t-end 0.4 --dt 0.01 --out "$work/hs" --json "$work/hs.json" --quiet; then
+  python3 - "$work/hs.json" <<'PY' || fail "simulate on a hub support: JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+s = j["support"]
+assert set(s) == {"x_m", "y_m", "z_m", "energy"}, set(s)
+assert len(s["z_m"]) == 41 and len(j["energy_less_drive_work"]) == 41
+assert max(abs(z) for z in s["z_m"]) > 1e-3  # the hub sags on its vertical spring
+assert "drive_torque_Nm" in j and "drive_work" in j["energy"] and len(j["blades"]) == 4
+PY
+  head -1 "$work/hs/time_series.csv" | grep -q ',support_x_m,support_y_m,support_z_m,support_kinetic_J,support_potential_J,energy_less_drive_work_J$' ||
+    fail "simulate on a hub support: time_series.csv header"
+fi
+if expect_exit 0 "equilibrium on a hub support" "$exe" equilibrium "$src/cases/hub_support.yaml" \
+    --json "$work/hs_eq.json" --quiet; then
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['support']; assert s['z_m'] < -1e-3 and abs(s['x_m']) < 1e-12, s" \
+      "$work/hs_eq.json" || fail "equilibrium on a hub support: support deflection"
+fi
+for cmd in "modes" "campbell --omega-range 0:20:3" "sweep --omega-range 0:20:3" "simulate --model modal"; do
+  # shellcheck disable=SC2086
+  if expect_exit 2 "$cmd on a hub support" "$exe" $cmd "$src/cases/hub_support.yaml"; then
+    grep -qF "hub.support" "$work/err" || fail "$cmd on a hub support: message lacks hub.support"
+  fi
+done
+
 expect_exit 0 "check" "$exe" check "$src/cases/propeller_moment.yaml"
 expect_exit 0 "demo" "$exe" demo --quiet
 

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "rotorbeam/analysis/rotor_system.h"
 #include "rotorbeam/analysis/simulation.h"
 #include "support/sanitized.h"
 #include "support/test_cases.h"
@@ -20,13 +21,6 @@ std::vector<SimulationSample> Record(const Model& m, const SimulationOptions& o)
   const SimulationResult r = Simulate(m, o, [&](const SimulationSample& s) { out.push_back(s); });
   EXPECT_TRUE(r.ok) << r.message;
   return out;
-}
-
-// The rotor's energy less the drive's work: constant for an undamped rotor.
-double EnergyLessDriveWork(const SimulationSample& s) {
-  double e = s.support_energy.kinetic + s.support_energy.potential;
-  for (const BladeSample& b : s.blades) e += b.energy.kinetic + b.energy.potential() - b.drive_work;
-  return e;
 }
 
 // One blade, so stiff that it is rigid (its lowest bending frequency is ~100 times the
@@ -76,7 +70,7 @@ TEST(HubSupport, AnUnbalancedRotorWhirlsAsAMassOnSpringsUnderARotatingForce) {
     range = std::max(range, std::abs(s.blades[0].drive_work));
   EXPECT_GT(range, 0.0);
   for (const SimulationSample& s : rec)
-    EXPECT_NEAR(EnergyLessDriveWork(s), EnergyLessDriveWork(rec.front()), 2e-4 * range) << s.t;
+    EXPECT_NEAR(s.EnergyLessDriveWork(), rec.front().EnergyLessDriveWork(), 2e-4 * range) << s.t;
 }
 
 // Three articulated blades (flap, lag and pitch hinges with springs, a rigid body) on an
@@ -113,10 +107,35 @@ TEST(HubSupport, TheCoupledRotorsEnergyChangesByTheDrivesWork) {
   }
   EXPECT_GT(work, 1.0);        // [J]
   EXPECT_GT(support, 1e-3);    // [m, rad]: the support moves
-  const double e0 = EnergyLessDriveWork(rec.front());
+  const double e0 = rec.front().EnergyLessDriveWork();
   double drift = 0;
-  for (const SimulationSample& s : rec) drift = std::max(drift, std::abs(EnergyLessDriveWork(s) - e0));
+  for (const SimulationSample& s : rec) drift = std::max(drift, std::abs(s.EnergyLessDriveWork() - e0));
   EXPECT_LT(drift, 1e-5 * work);
+}
+
+// The rotor's static state on its support: the hub sinks on its vertical spring under the
+// weight of the support's mass and of every blade and its chain, z = -(m_s + N m) g / k_z,
+// and, the rotor being symmetric, does not move in the plane nor tilt (to round-off). The
+// blades hang from their flap hinges as on a fixed hub: a translation of the hub does not
+// change their static equations.
+TEST(HubSupport, TheStaticDeflectionIsTheRotorsWeightOnTheVerticalSpring) {
+  Case c = testing::ArticulatedBladeCase(30.0);
+  c.rotor.blades = 4;
+  const double m_s = 60.0, k_z = 4.0e5;
+  c.support = {{SupportDirection::x, 40.0, 2.0e5, 0.0},
+               {SupportDirection::z, m_s, k_z, 0.0},
+               {SupportDirection::roll, 3.0, 8.0e4, 0.0}};
+  const Model model = BuildModel(c);
+  const EquilibriumResult eq = SolveReportedEquilibrium(model, 30.0, {});
+  ASSERT_TRUE(eq.converged) << eq.message;
+  double blade = model.blade_mass;
+  for (const ChainBody& b : model.chain.bodies) blade += b.spec.mass;
+  const double z = (m_s + 4 * blade) * c.rotor.gravity(2) / k_z;
+  EXPECT_NEAR(eq.q(model.SupportIndex(1)), z, 1e-9 * std::abs(z));
+  EXPECT_NEAR(eq.q(model.SupportIndex(0)), 0.0, 1e-12);
+  EXPECT_NEAR(eq.q(model.SupportIndex(2)), 0.0, 1e-12);
+  const EquilibriumResult fixed = SolveEquilibrium(model, 30.0);
+  EXPECT_LT((eq.q.head(model.free_dofs()) - fixed.q).lpNorm<Eigen::Infinity>(), 1e-10);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <optional>
 #include <pybind11/stl.h>
 
+#include "rotorbeam/analysis/rotor_system.h"
 #include "analysis_common.h"
 #include "rotorbeam/analysis/campbell.h"
 #include "rotorbeam/io/provenance.h"
@@ -22,6 +23,7 @@ CampbellOut RunCampbell(const Case& in, const std::optional<std::vector<double>>
                            std::optional<double> omega, const std::optional<std::string>& sf,
                            int count, int max_iterations) {
   const Case c = WithOverrides(in, omega, sf);
+  RequireFixedHub(c, "campbell");
   CheckCount("count", count, 1, 200);
   const EquilibriumOptions newton = NewtonOptions(max_iterations);
   std::vector<double> w;

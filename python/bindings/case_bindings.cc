@@ -208,12 +208,29 @@ py::dict ModelDict(const ModelOptions& m) {
   return d;
 }
 
+// hub.support: each direction's mass (or inertia), stiffness and damping.
+py::dict HubDict(const std::vector<SupportAxisSpec>& support) {
+  py::dict directions;
+  for (const SupportAxisSpec& a : support) {
+    const bool rotation = a.direction == SupportDirection::roll || a.direction == SupportDirection::pitch;
+    py::dict x;
+    x[rotation ? "inertia" : "mass"] = a.inertia;
+    x["stiffness"] = a.stiffness;
+    x["damping"] = a.damping;
+    directions[py::str(std::string(NameOf(a.direction)))] = x;
+  }
+  py::dict d;
+  d["support"] = directions;
+  return d;
+}
+
 py::dict CaseDict(const Case& c) {
   py::list root;
   for (const RootStep& s : c.root) root.append(RootStepDict(s));
   py::dict d;
   d["name"] = c.name;
   d["rotor"] = RotorDict(c.rotor);
+  if (!c.support.empty()) d["hub"] = HubDict(c.support);
   d["root"] = root;
   d["blade"] = BladeDict(c.blade);
   py::list elements;

@@ -4,6 +4,7 @@
 #include <optional>
 #include <pybind11/stl.h>
 
+#include "rotorbeam/analysis/rotor_system.h"
 #include "analysis_common.h"
 #include "rotorbeam/analysis/blade_system.h"
 #include "rotorbeam/io/provenance.h"
@@ -29,7 +30,7 @@ EquilibriumOut RunEquilibrium(const Case& in, std::optional<double> omega,
   EquilibriumResult eq;
   {
     py::gil_scoped_release release;
-    eq = SolveEquilibrium(m, c.rotor.omega, options);
+    eq = SolveReportedEquilibrium(m, c.rotor.omega, options);
   }
   if (!eq.converged) throw SolverFailure{eq.message};
   return {Summarize(m, eq), eq.q, c.inputs};
@@ -38,6 +39,7 @@ EquilibriumOut RunEquilibrium(const Case& in, std::optional<double> omega,
 LinearizationOut RunLinearize(const Case& in, std::optional<double> omega,
                               const std::optional<std::string>& sf, int max_iterations, int blade) {
   const Case c = WithOverrides(in, omega, sf);
+  RequireFixedHub(c, "linearize");
   EquilibriumOptions options = NewtonOptions(max_iterations);
   CheckCount("blade", blade, 0, c.rotor.blades - 1);
   options.blade = blade;

@@ -6,6 +6,7 @@
 #include <pybind11/complex.h>
 #include <pybind11/stl.h>
 
+#include "rotorbeam/analysis/rotor_system.h"
 #include "analysis_common.h"
 #include "rotorbeam/io/provenance.h"
 #include "rotorbeam/report/result_json.h"
@@ -24,6 +25,7 @@ struct ModesOut {
 ModesOut RunModes(const Case& in, std::optional<double> omega, const std::optional<std::string>& sf,
                   int max_iterations, int count) {
   const Case c = WithOverrides(in, omega, sf);
+  RequireFixedHub(c, "modes");
   const EquilibriumOptions options = NewtonOptions(max_iterations);
   CheckCount("count", count, 1, 500);
   auto m = std::make_shared<const Model>(BuildModel(c));

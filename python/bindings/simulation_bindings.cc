@@ -1,6 +1,7 @@
 // simulate() in Python, run from a Case exactly as the CLI runs `simulate`
 // (app/simulate.cc); the time series as NumPy arrays, and to_dict() = --json.
 
+#include <fmt/format.h>
 #include <optional>
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
@@ -17,6 +18,7 @@ namespace {
 
 struct SimulationOut {
   std::vector<std::string> hinge_names;
+  std::vector<SupportDirection> support;  ///< the hub support's directions
   std::vector<SimulationSample> samples;
   SimulationResult result;
   nlohmann::json json;
@@ -65,6 +67,7 @@ SimulationOut RunSimulate(const Case& in, double t_end, double dt, const std::st
 
   SimulationOut out;
   for (const ChainHinge& h : m.chain.hinges) out.hinge_names.push_back(h.name);
+  out.support = m.chain.support;
   SimulationJson json(m);
   bool interrupted_by_python = false;
   {
@@ -135,6 +138,28 @@ void RegisterSimulation(py::module_& m) {
       .def_property_readonly("psi_deg", [](const SimulationOut& s) { return Series(s, [](const SimulationSample& x) { return x.psi * kDeg; }); }, "hub angle [deg]")
       .def_property_readonly("omega", [](const SimulationOut& s) { return Series(s, [](const SimulationSample& x) { return x.omega; }); }, "hub speed [rad/s]")
       .def_property_readonly("hinge_names", [](const SimulationOut& s) { return s.hinge_names; }, "hinge names (keys of hinges_deg_of, less _deg)")
+      .def_property_readonly(
+          "support",
+          [](const SimulationOut& s) {
+            py::dict d;
+            for (size_t k = 0; k < s.support.size(); ++k) {
+              const bool rotation =
+                  s.support[k] == SupportDirection::roll || s.support[k] == SupportDirection::pitch;
+              d[py::str(fmt::format("{}_{}", NameOf(s.support[k]), rotation ? "deg" : "m"))] =
+                  Series(s, [k, rotation](const SimulationSample& x) {
+                    return x.support(static_cast<Eigen::Index>(k)) * (rotation ? kDeg : 1.0);
+                  });
+            }
+            return d;
+          },
+          "the hub support's coordinates by name (x_m ... roll_deg, pitch_deg); empty on a fixed hub")
+      .def_property_readonly(
+          "energy_less_drive_work",
+          [](const SimulationOut& s) {
+            return Series(s, [](const SimulationSample& x) { return x.EnergyLessDriveWork(); });
+          },
+          "[J] every blade's T + V less the drive's work, and the support's energies: constant\n"
+          "without damping and external loads")
       .def(
           "tip_displacement_of",
           [](const SimulationOut& s, int blade) {
@@ -174,11 +199,19 @@ void RegisterSimulation(py::module_& m) {
             d["strain"] = e([](const BladeEnergy& x) { return x.strain; });
             d["potential"] = e([](const BladeEnergy& x) { return x.potential(); });
             d["jacobi"] = e([](const BladeEnergy& x) { return x.jacobi(); });
+            d["drive_work"] = Series(s, [b](const SimulationSample& x) { return x.blades[b].drive_work; });
             return d;
           },
           py::arg("blade"),
           "energies [J] of blade b (1-based): kinetic, kinetic_relative (T2), transport (T0),\n"
-          "strain, potential, jacobi (T2 + V - T0)")
+          "strain, potential, jacobi (T2 + V - T0), drive_work (of the shaft on the blade)")
+      .def(
+          "drive_torque_of",
+          [](const SimulationOut& s, int blade) {
+            const int b = BladeIndex(s, blade);
+            return Series(s, [b](const SimulationSample& x) { return x.blades[b].drive_torque; });
+          },
+          py::arg("blade"), "[N m] the shaft's torque on blade b (1-based) and its chain")
       .def(
           "root_loads_of",
           [](const SimulationOut& s, int blade) {

@@ -16,6 +16,7 @@ CASES = SOURCE_DIR / "cases"
 PROPELLER = CASES / "propeller_moment.yaml"
 TWISTED = CASES / "twisted_blade.yaml"
 PITCH_LINK = CASES / "pitch_link.yaml"
+HUB_SUPPORT = CASES / "hub_support.yaml"
 UH60A = CASES / "uh60a.yaml"
 
 REL_TOL = 1e-9  # the CLI and the bindings run the same code: agreement to round-off

@@ -2,7 +2,7 @@
 speed 0 to 1.5 x nominal, collective pitch -10 to 20 deg where the case has a pitch (a rigid
 pitch rotation or a pitch hinge's neutral angle), both shape-function choices; equilibrium
 and modes must succeed everywhere with finite, non-negative frequencies and damping ratios
-in [-1, 1]."""
+in [-1, 1]. A case's blades on a hub support are taken on a fixed hub."""
 
 import copy
 import math
@@ -36,6 +36,7 @@ def _has_pitch(data):
 def test_equilibrium_and_modes_over_the_envelope(name, shape_functions):
     data = rotorbeam.load_case(str(CASES / f"{name}.yaml")).to_dict()
     data["rotor"]["blades"] = 1  # identical blades: one shows whether the solvers converge
+    data.pop("hub", None)  # on a fixed hub: modes are of blades on a fixed hub
     nominal = data["rotor"]["omega"]
     pitches = PITCHES_DEG if _has_pitch(data) else [None]
     for pitch in pitches:

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import rotorbeam
-from conftest import CASES, PROPELLER, TWISTED, assert_json_close
+from conftest import CASES, HUB_SUPPORT, PROPELLER, TWISTED, assert_json_close
 
 
 @pytest.fixture(scope="module")
@@ -131,3 +131,30 @@ def test_simulate_checks_its_model_options():
         rotorbeam.simulate(case, 0.1, 0.01, model="modal", modal_modes=0)
     with pytest.raises(ValueError, match="modal_modes"):  # as the CLI: checked for either model
         rotorbeam.simulate(case, 0.1, 0.01, modal_modes=0)
+
+
+def test_a_rotor_on_a_hub_support(cli_simulate, tmp_path):
+    # the case round-trips with its support; simulate and equilibrium give the CLI's results,
+    # the support's series by name; the analyses of blades on a fixed hub refuse it as the CLI
+    case = rotorbeam.load_case(str(HUB_SUPPORT))
+    data = case.to_dict()
+    assert data["hub"]["support"]["y"] == {"mass": 3283.6, "stiffness": 1.2405e6, "damping": 25539.4}
+    assert rotorbeam.case_from_dict(data).to_dict() == data
+    result = rotorbeam.simulate(case, 0.3, 0.01)
+    expected = cli_simulate("simulate", HUB_SUPPORT, "--t-end", "0.3", "--dt", "0.01", tmp=tmp_path)
+    assert_json_close(result.to_dict(), expected)
+    assert set(result.support) == {"x_m", "y_m", "z_m"}
+    np.testing.assert_array_equal(result.support["z_m"], expected["support"]["z_m"])
+    np.testing.assert_array_equal(result.energy_less_drive_work, expected["energy_less_drive_work"])
+    np.testing.assert_array_equal(result.drive_torque_of(2), expected["blades"][1]["drive_torque_Nm"])
+    eq = cli_simulate("equilibrium", HUB_SUPPORT, tmp=tmp_path)
+    assert rotorbeam.equilibrium(case).to_dict()["support"] == eq["support"]
+    for run, args in [(lambda: rotorbeam.modes(case), ["modes"]),
+                      (lambda: rotorbeam.campbell(case, omega_range=(0.0, 20.0, 3)),
+                       ["campbell", "--omega-range", "0:20:3"]),
+                      (lambda: rotorbeam.simulate(case, 0.1, 0.01, model="modal"),
+                       ["simulate", "--model", "modal"])]:
+        with pytest.raises(rotorbeam.InputError) as info:
+            run()
+        assert info.value.key_path == "hub.support"
+        assert str(info.value) == cli_error(cli_simulate, args[0], HUB_SUPPORT, *args[1:])

@@ -1,6 +1,7 @@
 #include "rotorbeam/analysis/equilibrium_summary.h"
 
 #include <cmath>
+#include <fmt/format.h>
 #include <numbers>
 
 namespace rotorbeam {
@@ -28,6 +29,15 @@ EquilibriumSummary Summarize(const Model& model, const EquilibriumResult& eq) {
     const ForceElementLoads l =
         EvaluateForceElement(model.chain, f, x, Eigen::VectorXd::Zero(x.size()), false);
     s.force_elements.push_back({f.name, f.type, l.e, l.sigma});
+  }
+  if (eq.q.size() == model.extended_dofs()) {  // on a support (SolveReportedEquilibrium)
+    for (int k = 0; k < model.support_count(); ++k) {
+      const SupportDirection d = model.support[k].direction;
+      const bool rotation = d == SupportDirection::roll || d == SupportDirection::pitch;
+      const double x = eq.q(model.SupportIndex(k));
+      s.support.emplace_back(fmt::format("{}_{}", NameOf(d), rotation ? "deg" : "m"),
+                             rotation ? x * 180.0 / std::numbers::pi : x);
+    }
   }
   return s;
 }

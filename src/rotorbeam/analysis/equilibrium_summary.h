@@ -31,6 +31,8 @@ struct EquilibriumSummary {
   RootLoads root_loads;
   std::map<std::string, double> hinges_deg;  ///< e.g. "flap_deg", in (-180, 180]
   std::vector<ForceElementReport> force_elements;  ///< in the case's order
+  /// On a hub support: its static deflection, by output name ("x_m", "roll_deg").
+  std::vector<std::pair<std::string, double>> support;
 };
 
 /// A hinge angle [rad] as reported [deg]: in (-180, 180]. The state keeps its own value (a

@@ -37,9 +37,11 @@ Eigen::MatrixXd Project(const SparseMatrix& A, const Eigen::MatrixXd& Phi) {
   return Phi.transpose() * (A * Phi);
 }
 
-Eigen::VectorXd RootVector(const RootLoads& r) {
-  Eigen::VectorXd y(6);
-  y << r.force, r.moment;
+// The root force and moment and the drive torque of an evaluation.
+constexpr int kRootRows = 7;
+Eigen::VectorXd RootVector(const Linearization& l) {
+  Eigen::VectorXd y(kRootRows);
+  y << l.root_loads.force, l.root_loads.moment, l.drive_torque;
   return y;
 }
 
@@ -129,9 +131,9 @@ ModalBlade BuildBlade(const Model& model, int blade, const Eigen::VectorXd& z_eq
   base.loads.clear();
   const Linearization lb = Linearize(base, z_eq, drive, true);
   mb.f0 = -Phi.transpose() * lb.residual;
-  mb.root_0 = RootVector(lb.root_loads);
+  mb.root_0 = RootVector(lb);
   mb.G = Eigen::MatrixXd::Zero(N, 3);
-  mb.Root_g = Eigen::MatrixXd::Zero(6, 3);
+  mb.Root_g = Eigen::MatrixXd::Zero(kRootRows, 3);
   const Eigen::Vector3d& g = model.rotor.gravity;
   const bool in_plane = g.head<2>().squaredNorm() > 0;  // g_H,x and g_H,y turn with psi
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
@@ -145,30 +147,30 @@ ModalBlade BuildBlade(const Model& model, int blade, const Eigen::VectorXd& z_eq
     const Linearization lk = Linearize(mk, z_eq, dk, true);
     const Eigen::VectorXd dV = Phi.transpose() * (lk.residual - lb.residual);
     mb.G.col(k) = -dV;
-    mb.Root_g.col(k) = RootVector(lk.root_loads) - mb.root_0;
+    mb.Root_g.col(k) = RootVector(lk) - mb.root_0;
     mb.gravity[k] = {CalcBladeEnergy(mk, z_eq, zero, dk).gravity, dV,
                      Symmetric(Project(lk.K - lb.K, Phi))};
   }
   mb.L.resize(N, nl);
-  mb.Root_c.resize(6, nl);
+  mb.Root_c.resize(kRootRows, nl);
   for (int i = 0; i < nl; ++i) {
     Model mi = base;
     mi.loads = {model.loads[i]};
     mi.loads.front().time = TimeFunction{};  // factor 1
     const Linearization li = EvaluateBlade(mi, z_eq, zero, zero, drive, Jacobians::none);
     mb.L.col(i) = -Phi.transpose() * (li.residual - lb.residual);
-    mb.Root_c.col(i) = RootVector(li.root_loads) - mb.root_0;
+    mb.Root_c.col(i) = RootVector(li) - mb.root_0;
   }
 
   // Root loads of the full model: central differences in z, z' and z'' along each mode, the
   // step making the mode's largest DOF 1e-5 of the blade length (truncation O(1e-10)
   // relative; exact in z', where the loads are quadratic, and in z'', where they are linear).
-  mb.Root_z.resize(6, N);
-  mb.Root_v.resize(6, N);
-  mb.Root_a.resize(6, N);
+  mb.Root_z.resize(kRootRows, N);
+  mb.Root_v.resize(kRootRows, N);
+  mb.Root_a.resize(kRootRows, N);
   const auto root = [&](const Eigen::VectorXd& z, const Eigen::VectorXd& zd,
                         const Eigen::VectorXd& zdd) {
-    return RootVector(EvaluateBlade(model, z, zd, zdd, drive, Jacobians::none).root_loads);
+    return RootVector(EvaluateBlade(model, z, zd, zdd, drive, Jacobians::none));
   };
   std::vector<double> step(N);
   for (int j = 0; j < N; ++j) {
@@ -227,6 +229,7 @@ ModalBlade BuildBlade(const Model& model, int blade, const Eigen::VectorXd& z_eq
 // One blade's state: q, q', q'' and the algorithmic acceleration a, with buffers.
 struct ModalState {
   Eigen::VectorXd q, v, acc, a;
+  double drive_torque = 0, drive_work = 0;  // [N m, J]
   Eigen::MatrixXd S_inv;  // (M_q + gamma' D_q + beta' K_q)^-1
   Eigen::VectorXd a_base, q_base, v_base, rhs;
 };
@@ -238,6 +241,14 @@ Eigen::Vector3d GravityHub(const Model& model, int blade, double t) {
   return {c * g(0) + s * g(1), -s * g(0) + c * g(1), g(2)};  // R_z(psi)^T g_inertial
 }
 
+// The drive torque of the state, the last row of the root loads' expansion.
+double DriveTorque(const ModalBlade& mb, const ModalState& s, const Eigen::Vector3d& g,
+                   const Eigen::VectorXd& factors) {
+  const int r = kRootRows - 1;
+  return mb.root_0(r) + mb.Root_z.row(r).dot(s.q) + mb.Root_v.row(r).dot(s.v) +
+         mb.Root_a.row(r).dot(s.acc) + mb.Root_g.row(r).dot(g) + mb.Root_c.row(r).dot(factors);
+}
+
 void LoadFactors(const Model& model, double t, Eigen::VectorXd* c) {
   for (Eigen::Index i = 0; i < c->size(); ++i) (*c)(i) = TimeFactor(model.loads[i].time, t);
 }
@@ -245,6 +256,11 @@ void LoadFactors(const Model& model, double t, Eigen::VectorXd* c) {
 }  // namespace
 
 void CheckModalRequest(const Case& c, const Model& model, bool from_equilibrium, int modes) {
+  if (!c.support.empty()) {
+    throw InputError(c.source, "hub.support",
+                     "--model modal reduces each blade on a fixed hub; a rotor on a hub "
+                     "support needs --model full");
+  }
   if (c.rotor.omega_profile.type != OmegaProfile::Type::constant) {
     throw InputError(c.source, "rotor.omega_profile",
                      "--model modal is linear about the equilibrium at one constant speed; "
@@ -266,6 +282,9 @@ ModalModel BuildModalModel(const Model& model, const ModalOptions& options) {
   if (model.rotor.omega_profile.type != OmegaProfile::Type::constant) {
     throw std::invalid_argument(
         "modal model: linearized at a constant speed; rotor.omega_profile varies it");
+  }
+  if (model.support_count() > 0) {
+    throw std::invalid_argument("modal model: of blades on a fixed hub; the case has a support");
   }
   if (options.modes < 1 || options.modes > model.free_dofs()) {
     throw std::invalid_argument(fmt::format(
@@ -311,10 +330,11 @@ BladeSample CalcModalSample(const Model& model, const ModalBlade& mb, int blade,
   out.tip_displacement = tip.head<3>();
   out.tip_elastic_twist = tip(3);
   out.hinges = mb.hinges_0 + mb.Hinges * q;
-  const Eigen::Matrix<double, 6, 1> y = mb.root_0 + mb.Root_z * q + mb.Root_v * v +
+  const Eigen::Matrix<double, 7, 1> y = mb.root_0 + mb.Root_z * q + mb.Root_v * v +
                                         mb.Root_a * a + mb.Root_g * g + mb.Root_c * c;
   out.root_loads.force = y.head<3>();
-  out.root_loads.moment = y.tail<3>();
+  out.root_loads.moment = y.segment<3>(3);
+  out.drive_torque = y(6);
   BladeEnergy& e = out.energy;
   e.strain = mb.strain(q);
   for (int j = 0; j < model.hinge_count(); ++j) {
@@ -354,6 +374,7 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
     s.a = s.acc;
     s.S_inv = (mb.M + gamma_p * mb.D + beta_p * mb.K).partialPivLu().inverse();
     s.a_base = s.q_base = s.v_base = s.rhs = Eigen::VectorXd::Zero(N);
+    s.drive_torque = DriveTorque(mb, s, GravityHub(model, b, 0.0), factors);
     ++res.factorizations;
   }
   const auto emit = [&](double t) {
@@ -365,6 +386,7 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
     for (int b = 0; b < nb; ++b) {
       const ModalState& s = states[b];
       out.blades.push_back(CalcModalSample(model, modal.blades[b], b, t, s.q, s.v, s.acc));
+      out.blades.back().drive_work = s.drive_work;
     }
     sink(out);
   };
@@ -390,6 +412,10 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
         s.q = s.q_base + beta_p * s.acc;
         s.v = s.v_base + gamma_p * s.acc;
         s.a = s.a_base + c * s.acc;
+        // The drive's work by the trapezoidal rule, at the constant speed omega.
+        const double torque = DriveTorque(mb, s, GravityHub(model, b, t1), factors);
+        s.drive_work += 0.5 * h * modal.omega * (s.drive_torque + torque);
+        s.drive_torque = torque;
       }
       res.steps += nb;
     }

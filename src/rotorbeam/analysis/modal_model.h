@@ -57,9 +57,10 @@ struct ModalBlade {
   /// Tip (ux, uy, uz, elastic twist) and hinge angles: linear in z (the tip node's DOFs).
   Eigen::VectorXd tip_0, hinges_0;
   Eigen::MatrixXd Tip, Hinges;     ///< 4 x N, hinges x N
-  /// Root (force, moment): the equilibrium's derivatives, central differences.
-  Eigen::VectorXd root_0;          ///< 6, without gravity and loads
-  Eigen::MatrixXd Root_z, Root_v, Root_a, Root_g, Root_c;  ///< 6 x (N, N, N, 3, loads)
+  /// Root (force, moment) and the drive torque: the equilibrium's derivatives, central
+  /// differences.
+  Eigen::VectorXd root_0;          ///< 7, without gravity and loads
+  Eigen::MatrixXd Root_z, Root_v, Root_a, Root_g, Root_c;  ///< 7 x (N, N, N, 3, loads)
   /// Energies to second order in (q, q'):
   ///   strain  U_eq + (Phi^T f_int) q + 1/2 q^T (Phi^T K_elastic Phi) q;
   ///   springs exact (quadratic in the hinge angles);

@@ -3,6 +3,8 @@
 #include <Eigen/SparseLU>
 #include <fmt/format.h>
 
+#include "rotorbeam/mbs/input_error.h"
+
 namespace rotorbeam {
 namespace {
 
@@ -153,6 +155,44 @@ RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start,
                             "iterations",
                             kMaxIterations);
   return out;
+}
+
+EquilibriumResult SolveReportedEquilibrium(const Model& model, double omega,
+                                           const EquilibriumOptions& options) {
+  if (model.support_count() == 0) return SolveEquilibrium(model, omega, options);
+  const std::vector<EquilibriumResult> eqs = SolveRotorEquilibrium(model, omega, options);
+  EquilibriumResult out = eqs.front();
+  if (!eqs.back().converged) return eqs.back();
+  Eigen::VectorXd Z = Eigen::VectorXd::Zero(RotorDofs(model));
+  for (int b = 0; b < model.blade_count(); ++b) {
+    Z.segment(BladeOffset(model, b), model.free_dofs()) = eqs[b].q;
+  }
+  BladeDrive hub;
+  hub.omega = omega;
+  const RotorStatic st = SolveRotorStatic(model, Z, hub);
+  out.iterations += st.iterations;
+  if (!st.converged) {
+    out.converged = false;
+    out.message = "the rotor's static state on its support: " + st.message;
+    return out;
+  }
+  out.q = BladeCoordinates(model, st.Z, 0);
+  // the residual of blade 1's rows in the rotor's state
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(out.q.size());
+  out.residual = EvaluateBlade(model, out.q, zero, zero, SteadyDrive(model, omega), Jacobians::none)
+                     .residual.head(model.free_dofs())
+                     .norm();
+  return out;
+}
+
+void RequireFixedHub(const Case& c, std::string_view analysis) {
+  if (c.support.empty()) return;
+  throw InputError(
+      c.source, "hub.support",
+      fmt::format("{} computes the modes of blades on a fixed hub; on a hub support the blades "
+                  "and the support are one system with periodic coefficients, whose modes these "
+                  "are not (simulate integrates it; without hub.support, {} runs)",
+                  analysis, analysis));
 }
 
 std::string DescribeRotorDof(const Model& model, int i) {

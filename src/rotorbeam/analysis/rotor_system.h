@@ -16,9 +16,12 @@
 // the support's rows and columns that every blade shares.
 
 #include <Eigen/Core>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotorbeam/analysis/blade_system.h"
+#include "rotorbeam/analysis/equilibrium.h"
 
 namespace rotorbeam {
 
@@ -64,6 +67,17 @@ struct RotorStatic {
   std::string message;  ///< why it failed
 };
 RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start, const BladeDrive& hub);
+
+/// The equilibrium that `equilibrium` reports: blade 1's (SolveEquilibrium) on a fixed hub;
+/// on a support, blade 1's in the rotor's static state at hub angle 0 (SolveRotorStatic after
+/// every blade's equilibrium), its q then blade 1's extended coordinates (z, s).
+EquilibriumResult SolveReportedEquilibrium(const Model& model, double omega,
+                                           const EquilibriumOptions& options);
+
+/// The analyses of blades on a fixed hub (modes, campbell, sweep): on a hub support the
+/// rotor's equations have periodic coefficients (the support does not turn, the blades do), and
+/// their modes are not those. Throws InputError at `hub.support` naming `analysis`.
+void RequireFixedHub(const Case& c, std::string_view analysis);
 
 /// Where coordinate i of Z is, for messages: "blade 2, hinge lag", "support x".
 std::string DescribeRotorDof(const Model& model, int i);

@@ -47,6 +47,14 @@ struct SimulationSample {
   /// order) and energies; empty without one.
   Eigen::VectorXd support, support_rate;
   SupportEnergy support_energy;
+
+  /// The rotor's energy less the drive's work: every blade's T + V - W and the support's
+  /// energies [J]; constant without damping and external loads.
+  double EnergyLessDriveWork() const {
+    double e = support_energy.kinetic + support_energy.potential;
+    for (const BladeSample& b : blades) e += b.energy.kinetic + b.energy.potential() - b.drive_work;
+    return e;
+  }
 };
 
 struct SimulationResult {

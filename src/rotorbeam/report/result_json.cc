@@ -30,7 +30,7 @@ nlohmann::json ToJson(const EquilibriumSummary& s) {
       elements[f.name] = {{"type", type}, {"deflection", e}, {"load", load}};
     }
   }
-  return {{"omega", s.omega},
+  nlohmann::json out = {{"omega", s.omega},
           {"converged", s.converged},
           {"iterations", s.iterations},
           {"residual", s.residual},
@@ -41,6 +41,12 @@ nlohmann::json ToJson(const EquilibriumSummary& s) {
           {"force_elements", elements},
           {"root_loads",
            {{"force", Vec(s.root_loads.force)}, {"moment", Vec(s.root_loads.moment)}}}};
+  if (!s.support.empty()) {
+    nlohmann::json support = nlohmann::json::object();
+    for (const auto& [name, value] : s.support) support[name] = value;
+    out["support"] = support;
+  }
+  return out;
 }
 
 nlohmann::json ToJson(const EquilibriumSummary& eq, const ModesResult& modes) {

@@ -19,6 +19,23 @@ std::vector<std::string> HingeNames(const Model& model) {
   return names;
 }
 
+bool IsRotation(SupportDirection d) {
+  return d == SupportDirection::roll || d == SupportDirection::pitch;
+}
+
+// The support's coordinates as the outputs name them: x_m ... roll_deg, and their factors.
+std::vector<std::string> SupportNames(const Model& model) {
+  std::vector<std::string> names;
+  for (const SupportAxisSpec& a : model.support)
+    names.push_back(fmt::format("{}_{}", NameOf(a.direction), IsRotation(a.direction) ? "deg" : "m"));
+  return names;
+}
+std::vector<double> SupportFactors(const Model& model) {
+  std::vector<double> f;
+  for (const SupportAxisSpec& a : model.support) f.push_back(IsRotation(a.direction) ? kDeg : 1.0);
+  return f;
+}
+
 }  // namespace
 
 std::string TimeSeriesHeader(const Model& model) {
@@ -29,13 +46,16 @@ std::string TimeSeriesHeader(const Model& model) {
     for (const char* c :
          {"tip_ux_m", "tip_uy_m", "tip_uz_m", "tip_elastic_twist_deg", "kinetic_J",
           "kinetic_relative_J", "transport_J", "strain_J", "potential_J", "jacobi_J",
-          "root_fx_N", "root_fy_N", "root_fz_N", "root_mx_Nm", "root_my_Nm", "root_mz_Nm"})
+          "root_fx_N", "root_fy_N", "root_fz_N", "root_mx_Nm", "root_my_Nm", "root_mz_Nm",
+          "drive_torque_Nm", "drive_work_J"})
       out += "," + p + c;
   }
-  return out + "\n";
+  for (const std::string& name : SupportNames(model)) out += ",support_" + name;
+  if (model.support_count() > 0) out += ",support_kinetic_J,support_potential_J";
+  return out + ",energy_less_drive_work_J\n";
 }
 
-std::string TimeSeriesRow(const SimulationSample& s) {
+std::string TimeSeriesRow(const Model& model, const SimulationSample& s) {
   std::string out = fmt::format("{:.10g},{:.10g},{:.10g}", s.t, s.psi * kDeg, s.omega);
   for (const BladeSample& b : s.blades) {
     for (Eigen::Index j = 0; j < b.hinges.size(); ++j) out += fmt::format(",{:.10g}", b.hinges(j) * kDeg);
@@ -47,17 +67,28 @@ std::string TimeSeriesRow(const SimulationSample& s) {
     out += fmt::format(",{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", b.root_loads.force(0),
                        b.root_loads.force(1), b.root_loads.force(2), b.root_loads.moment(0),
                        b.root_loads.moment(1), b.root_loads.moment(2));
+    out += fmt::format(",{:.10g},{:.12g}", b.drive_torque, b.drive_work);
   }
-  return out + "\n";
+  const std::vector<double> factors = SupportFactors(model);
+  for (Eigen::Index k = 0; k < s.support.size(); ++k)
+    out += fmt::format(",{:.10g}", s.support(k) * factors[k]);
+  if (s.support.size() > 0) {
+    out += fmt::format(",{:.12g},{:.12g}", s.support_energy.kinetic, s.support_energy.potential);
+  }
+  return out + fmt::format(",{:.12g}\n", s.EnergyLessDriveWork());
 }
 
 // A blade's row in its spill file: tip displacement (3), elastic twist [deg], the hinge angles
-// [deg], the six energies, root force (3) and moment (3).
+// [deg], the seven energies, root force (3) and moment (3), the drive torque. The hub's: t,
+// psi [deg], omega, the energy less the drive's work, then on a support its coordinates and
+// its two energies.
 namespace {
 constexpr std::size_t kTip = 0, kTwist = 3, kHinges = 4;
-constexpr std::size_t kEnergies = 6;
-const char* const kEnergyNames[kEnergies] = {"kinetic", "kinetic_relative", "transport",
-                                             "strain",  "potential",        "jacobi"};
+constexpr std::size_t kEnergies = 7;
+const char* const kEnergyNames[kEnergies] = {"kinetic",   "kinetic_relative", "transport",
+                                             "strain",    "potential",        "jacobi",
+                                             "drive_work"};
+constexpr std::size_t kHubColumns = 4;
 std::string Quoted(const std::string& key) { return nlohmann::json(key).dump(); }
 }  // namespace
 
@@ -105,16 +136,22 @@ void SimulationJson::Spill::WriteColumn(std::size_t offset, std::size_t width,
 }
 
 SimulationJson::SimulationJson(const Model& model)
-    : hinge_names_(HingeNames(model)), hub_(std::make_unique<Spill>(3)) {
+    : hinge_names_(HingeNames(model)),
+      support_names_(SupportNames(model)),
+      support_factors_(SupportFactors(model)),
+      hub_(std::make_unique<Spill>(kHubColumns + support_names_.size() +
+                                   (support_names_.empty() ? 0 : 2))) {
   for (int b = 0; b < model.blade_count(); ++b) {
-    blades_.push_back(std::make_unique<Spill>(kHinges + hinge_names_.size() + kEnergies + 6));
+    blades_.push_back(std::make_unique<Spill>(kHinges + hinge_names_.size() + kEnergies + 7));
   }
 }
 
 SimulationJson::~SimulationJson() = default;
 
 void SimulationJson::Add(const SimulationSample& s) {
-  row_ = {s.t, s.psi * kDeg, s.omega};
+  row_ = {s.t, s.psi * kDeg, s.omega, s.EnergyLessDriveWork()};
+  for (Eigen::Index k = 0; k < s.support.size(); ++k) row_.push_back(s.support(k) * support_factors_[k]);
+  if (s.support.size() > 0) row_.insert(row_.end(), {s.support_energy.kinetic, s.support_energy.potential});
   hub_->Append(row_);
   for (size_t b = 0; b < s.blades.size() && b < blades_.size(); ++b) {
     const BladeSample& x = s.blades[b];
@@ -123,10 +160,10 @@ void SimulationJson::Add(const SimulationSample& s) {
             x.tip_elastic_twist * kDeg};
     for (size_t h = 0; h < hinge_names_.size(); ++h) row_.push_back(x.hinges(h) * kDeg);
     row_.insert(row_.end(), {e.kinetic, e.kinetic_relative, e.transport, e.strain, e.potential(),
-                             e.jacobi()});
+                             e.jacobi(), x.drive_work});
     row_.insert(row_.end(), {x.root_loads.force(0), x.root_loads.force(1), x.root_loads.force(2),
                              x.root_loads.moment(0), x.root_loads.moment(1),
-                             x.root_loads.moment(2)});
+                             x.root_loads.moment(2), x.drive_torque});
     blades_[b]->Append(row_);
   }
 }
@@ -154,7 +191,8 @@ void SimulationJson::Write(const SimulationResult& r, const std::vector<CaseInpu
     f.WriteColumn(energies + kEnergies, 3, out);
     out << ", \"moment\": ";
     f.WriteColumn(energies + kEnergies + 3, 3, out);
-    out << "}";
+    out << "},\n" << in << "\"drive_torque_Nm\": ";
+    f.WriteColumn(energies + kEnergies + 6, 1, out);
   };
   out << "{\n";
   if (!blades_.empty()) {  // blade 1's series at the top level
@@ -167,6 +205,21 @@ void SimulationJson::Write(const SimulationResult& r, const std::vector<CaseInpu
   hub_->WriteColumn(1, 1, out);
   out << ",\n \"omega\": ";
   hub_->WriteColumn(2, 1, out);
+  out << ",\n \"energy_less_drive_work\": ";
+  hub_->WriteColumn(3, 1, out);
+  if (!support_names_.empty()) {
+    out << ",\n \"support\": {";
+    for (std::size_t k = 0; k < support_names_.size(); ++k) {
+      out << Quoted(support_names_[k]) << ": ";
+      hub_->WriteColumn(kHubColumns + k, 1, out);
+      out << ", ";
+    }
+    out << "\"energy\": {\"kinetic\": ";
+    hub_->WriteColumn(kHubColumns + support_names_.size(), 1, out);
+    out << ", \"potential\": ";
+    hub_->WriteColumn(kHubColumns + support_names_.size() + 1, 1, out);
+    out << "}}";
+  }
   out << ",\n \"blades\": [";
   for (std::size_t b = 0; b < blades_.size(); ++b) {
     out << (b ? ",\n  {\n" : "\n  {\n");

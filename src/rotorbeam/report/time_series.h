@@ -16,13 +16,15 @@
 namespace rotorbeam {
 
 /// The CSV header: t, hub angle and speed, then per blade (columns of blade k > 1 prefixed
-/// `b<k>_`) its hinge angles, tip displacement and elastic twist, energies and root loads.
+/// `b<k>_`) its hinge angles, tip displacement and elastic twist, energies, root loads, drive
+/// torque and work; on a hub support its coordinates and energies; the rotor's energy less the
+/// drive's work.
 std::string TimeSeriesHeader(const Model& model);
-std::string TimeSeriesRow(const SimulationSample& s);
+std::string TimeSeriesRow(const Model& model, const SimulationSample& s);
 
-/// The `simulate` JSON: {"t", "psi_deg", "omega", "tip_displacement",
-/// "tip_elastic_twist_deg", "hinges_deg", "energy", "root_loads"} of blade 1, the same for
-/// every blade in "blades", the run's outcome and "provenance" (provenance.h). Streamed: Add()
+/// The `simulate` JSON: {"t", "psi_deg", "omega", "energy_less_drive_work", "support" (on a
+/// hub support), "tip_displacement", "tip_elastic_twist_deg", "hinges_deg", "energy",
+/// "root_loads", "drive_torque_Nm"} of blade 1, the same for every blade in "blades", the run's outcome and "provenance" (provenance.h). Streamed: Add()
 /// appends each sample's numbers to anonymous temporary files (std::tmpfile, one per blade and
 /// one for t, psi, omega; removed when closed, also on a crash), and Write() copies them series
 /// by series into the document, so that memory stays flat however long the run.
@@ -62,7 +64,9 @@ class SimulationJson {
   };
 
   std::vector<std::string> hinge_names_;
-  std::unique_ptr<Spill> hub_;                   // t, psi [deg], omega
+  std::vector<std::string> support_names_;      // "x_m", "roll_deg"...
+  std::vector<double> support_factors_;          // to those units
+  std::unique_ptr<Spill> hub_;                   // t, psi [deg], omega, ..., the support
   std::vector<std::unique_ptr<Spill>> blades_;   // per blade: kBladeColumns + hinges
   std::vector<double> row_;                      // scratch
 };
