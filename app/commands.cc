@@ -105,6 +105,19 @@ int RunCheck(const std::string& path) {
     std::cout << fmt::format("  force elements: {} ({}), each blade its own\n",
                              m.force_elements.size(), names);
   }
+  if (!c.support.empty()) {
+    std::string directions;
+    for (const SupportAxisSpec& a : c.support)
+      directions += (directions.empty() ? "" : ", ") + std::string(NameOf(a.direction));
+    std::cout << fmt::format("  hub support: {}; the rotor has {} coordinates\n", directions,
+                             RotorDofs(m));
+  }
+  for (const BladeChange& change : c.blade_changes) {
+    std::string set;
+    for (const auto& [path, value] : change.set)
+      set += (set.empty() ? "" : ", ") + fmt::format("{} = {}", path, value);
+    std::cout << fmt::format("  blade {} changed: {}\n", change.blade + 1, set);
+  }
   return 0;
 }
 
@@ -117,13 +130,13 @@ int RunEquilibrium(const std::string& path, const AnalysisOptions& opt) {
     std::cerr << "rotorbeam: " << eq.message << "\n";
     return 1;
   }
-  const EquilibriumSummary s = Summarize(m, eq);
+  const EquilibriumSummary s = Summarize(m.BladeModel(0), eq);
   Say(opt, FormatEquilibrium(s));
   WriteJson(opt, JsonResult(ToJson(s), c, warnings));
   if (!opt.out.empty()) {  // the deformed blade: table and picture
     std::filesystem::create_directories(opt.out);
     const std::string csv = opt.out + "/deflection.csv";
-    WriteFileAtomically(csv, DeflectionCsv(m, eq.q));
+    WriteFileAtomically(csv, DeflectionCsv(m.BladeModel(0), eq.q));
     std::string error;
     if (!RunPlotting({"deflection", "--input", csv, "--out", opt.out + "/deflection", "--title",
                       fmt::format("{} at {:g} rad/s", c.name, c.rotor.omega)},
@@ -155,7 +168,7 @@ int RunModes(const std::string& path, const AnalysisOptions& opt) {
     return 1;
   }
   WarnIfUnstable(c.rotor.omega, modes.instability);
-  const EquilibriumSummary s = Summarize(m, eq);
+  const EquilibriumSummary s = Summarize(m.BladeModel(0), eq);
   Say(opt, FormatEquilibrium(s) + FormatModes(modes, c.rotor.omega, c.rotor.blades));
   WriteJson(opt, JsonResult(ToJson(s, modes), c, warnings));
   if (!opt.out.empty()) {  // mode shapes: table and picture
@@ -194,6 +207,7 @@ int RunCampbell(const std::string& path, const AnalysisOptions& opt,
 
 int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt) {
   RequireFixedHub(c, "campbell");
+  c = Case(BladeCase(c, 0));  // the Campbell diagram is blade 1's
   const std::vector<double> omega = ParseRange(
       copt.omega_range.empty() ? fmt::format("0:{}:11", c.rotor.omega) : copt.omega_range,
       {.name = "--omega-range", .unit = "rad/s, COUNT >= 2", .lo = 0, .hi = 1e6, .ascending = true,

@@ -132,6 +132,59 @@ TEST(ArticulatedBlade, FourBladesGiveFourCopiesOfEachSingleBladeFrequency) {
   }
 }
 
+// Dissimilar blades: four blades, blade 3's lag damper removed (`rotor.blade_changes`). The
+// rotor's modes are three copies of the common blade's and blade 3's own, each equal to the
+// modes of a one-blade rotor of that blade (blade 3 at its own azimuth: gravity is along the
+// shaft, so azimuth does not matter), to the eigen-solver's round-off.
+TEST(ArticulatedBlade, ABladeChangedHasItsOwnModesBesideTheOthersCopies) {
+  Case c = testing::ArticulatedBladeCase(40.0);
+  c.rotor.blades = 4;
+  Case undamped = c;
+  undamped.root[3].damping = 0.0;
+  ASSERT_GT(c.root[3].damping, 0.0);
+  c.blade_changes = {{2, {{"root[3].damping", "0.0"}}}};
+  c.changed_blades = {undamped};
+  const Model four = BuildModel(c);
+  const std::vector<EquilibriumResult> eq = SolveRotorEquilibrium(four, 40.0);
+  std::vector<Eigen::VectorXd> q;
+  for (const EquilibriumResult& e : eq) {
+    ASSERT_TRUE(e.converged) << e.message;
+    q.push_back(e.q);
+  }
+  const ModesResult all = SolveRotorModes(four, q, 40.0, 6);
+  ASSERT_TRUE(all.ok) << all.message;
+  const auto alone = [](Case one) {
+    one.rotor.blades = 1;
+    one.blade_changes.clear();
+    one.changed_blades.clear();
+    const Model m = BuildModel(one);
+    const EquilibriumResult e = SolveEquilibrium(m, 40.0);
+    return SolveModes(m, e.q, 40.0, 6);
+  };
+  const ModesResult common = alone(c), changed = alone(undamped);
+  ASSERT_EQ(all.modes.size(), 4 * common.modes.size());
+  const auto expect_modes_of = [&](int blade, const ModesResult& reference) {
+    std::vector<const Mode*> mine;
+    for (const Mode& m : all.modes)
+      if (m.blade == blade) mine.push_back(&m);
+    ASSERT_EQ(mine.size(), reference.modes.size()) << blade;
+    for (size_t k = 0; k < mine.size(); ++k) {
+      EXPECT_NEAR(mine[k]->frequency_hz, reference.modes[k].frequency_hz,
+                  1e-8 * reference.modes[k].frequency_hz) << blade << " " << k;
+      EXPECT_NEAR(mine[k]->damping_ratio, reference.modes[k].damping_ratio, 1e-8) << blade << " " << k;
+    }
+  };
+  for (int b : {0, 1, 3}) expect_modes_of(b, common);
+  expect_modes_of(2, changed);
+  // the lowest lag mode: damped by the lag damper on the others, much less on blade 3
+  const auto lag = [](const ModesResult& r) {
+    for (const Mode& m : r.modes)
+      if (m.type == ModeType::lag) return m.damping_ratio;
+    return -1.0;
+  };
+  EXPECT_GT(lag(common), 10 * std::abs(lag(changed)));
+}
+
 // The rows of mode_shapes.csv as numbers by column name (the type column left out).
 std::vector<std::vector<double>> CsvRows(const std::string& text,
                                          std::vector<std::string>* header) {

@@ -73,6 +73,48 @@ TEST(HubSupport, AnUnbalancedRotorWhirlsAsAMassOnSpringsUnderARotatingForce) {
     EXPECT_NEAR(s.EnergyLessDriveWork(), rec.front().EnergyLessDriveWork(), 2e-4 * range) << s.t;
 }
 
+// Dissimilar blades: three rigid blades (as above) on the isotropic support, blade 1 heavier
+// by dm (a blade change of its sections' mass). The blades' centrifugal forces cancel but for
+// the excess, F = dm L Omega^2 L/2 along blade 1, turning with the rotor: the whirl of the
+// unbalanced rotor above with m = m_s + 3 m_b + dm L and the same tolerances.
+TEST(HubSupport, AHeavierBladeWhirlsTheRotorAsItsExcessMass) {
+  testing::UniformBeam b;
+  b.length = 2.0;
+  b.I00 = 1.0;
+  b.EA = 1e12;
+  b.EI_flap = b.EI_lag = 1e10;
+  b.GJ = 1e8;
+  b.I20 = b.I02 = 1e-4;
+  b.elements = 4;
+  const double omega = 20.0, m_s = 94.0, k = 1.0e5, dm = 0.5;  // dm [kg/m]
+  Case c = testing::UniformBeamCase(b, omega);
+  c.rotor.blades = 3;
+  c.support = {{SupportDirection::x, m_s, k, 0.0}, {SupportDirection::y, m_s, k, 0.0}};
+  Case heavy = c;
+  for (SectionStation& st : heavy.blade.sections) st.I00 += dm;
+  c.blade_changes = {{0, {{"blade.sections[*].I00", "1.5"}}}};
+  c.changed_blades = {heavy};
+  const Model model = BuildModel(c);
+  ASSERT_FALSE(model.identical_blades());
+  const double m = m_s + 3 * b.I00 * b.length + dm * b.length;
+  const double F = dm * b.length * omega * omega * b.length / 2;
+  const double w = std::sqrt(k / m), A = F / (k - m * omega * omega);
+  SimulationOptions o;
+  o.rho_inf = 1.0;
+  const double period = 2 * std::numbers::pi / w;
+  o.dt = period / 400;
+  o.t_end = 5 * period;
+  const std::vector<SimulationSample> rec = Record(model, o);
+  double error = 0;
+  for (const SimulationSample& s : rec) {
+    const double x = A * std::cos(omega * s.t) + (F / k - A) * std::cos(w * s.t);
+    const double y = A * std::sin(omega * s.t) - A * (omega / w) * std::sin(w * s.t);
+    error = std::max({error, std::abs(s.support(0) - x), std::abs(s.support(1) - y)});
+  }
+  EXPECT_NEAR(rec.front().support(0), F / k, 1e-6 * F / k);
+  EXPECT_LT(error, 5e-3 * std::abs(A));
+}
+
 // Three articulated blades (flap, lag and pitch hinges with springs, a rigid body) on an
 // undamped support in all five directions, at constant speed, with gravity in the rotor plane
 // (a wind turbine's): from the static state at t = 0 each blade's weight turns with it, a

@@ -224,12 +224,37 @@ py::dict HubDict(const std::vector<SupportAxisSpec>& support) {
   return d;
 }
 
+// rotor.blade_changes: each set value from its YAML text, as JSON reads it (numbers, lists of
+// them), else as the text (a name).
+py::list BladeChangesList(const std::vector<BladeChange>& changes) {
+  const py::object loads = py::module_::import("json").attr("loads");
+  py::list out;
+  for (const BladeChange& change : changes) {
+    py::dict set;
+    for (const auto& [path, text] : change.set) {
+      py::object value;
+      try {
+        value = loads(text);
+      } catch (const py::error_already_set&) {
+        value = py::str(text);
+      }
+      set[py::str(path)] = value;
+    }
+    py::dict d;
+    d["blade"] = change.blade + 1;
+    d["set"] = set;
+    out.append(d);
+  }
+  return out;
+}
+
 py::dict CaseDict(const Case& c) {
   py::list root;
   for (const RootStep& s : c.root) root.append(RootStepDict(s));
   py::dict d;
   d["name"] = c.name;
   d["rotor"] = RotorDict(c.rotor);
+  if (!c.blade_changes.empty()) d["rotor"]["blade_changes"] = BladeChangesList(c.blade_changes);
   if (!c.support.empty()) d["hub"] = HubDict(c.support);
   d["root"] = root;
   d["blade"] = BladeDict(c.blade);

@@ -33,7 +33,7 @@ EquilibriumOut RunEquilibrium(const Case& in, std::optional<double> omega,
     eq = SolveReportedEquilibrium(m, c.rotor.omega, options);
   }
   if (!eq.converged) throw SolverFailure{eq.message};
-  return {Summarize(m, eq), eq.q, c.inputs};
+  return {Summarize(m.BladeModel(0), eq), eq.q, c.inputs};
 }
 
 LinearizationOut RunLinearize(const Case& in, std::optional<double> omega,
@@ -43,7 +43,8 @@ LinearizationOut RunLinearize(const Case& in, std::optional<double> omega,
   EquilibriumOptions options = NewtonOptions(max_iterations);
   CheckCount("blade", blade, 0, c.rotor.blades - 1);
   options.blade = blade;
-  const Model m = BuildModel(c);
+  const Model built = BuildModel(c);
+  const Model& m = built.BladeModel(blade);
   EquilibriumResult eq;
   Linearization lin;
   {

@@ -42,7 +42,8 @@ ModesOut RunModes(const Case& in, std::optional<double> omega, const std::option
   }
   if (!eqs.back().converged) throw SolverFailure{eqs.back().message};
   if (!modes.ok) throw SolverFailure{modes.message};
-  return {m, {Summarize(*m, eqs.front()), eqs.front().q, c.inputs}, std::move(modes), c.rotor.omega};
+  return {m, {Summarize(m->BladeModel(0), eqs.front()), eqs.front().q, c.inputs}, std::move(modes),
+          c.rotor.omega};
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <optional>
 #include <pybind11/stl.h>
 
+#include "rotorbeam/analysis/rotor_system.h"
 #include "analysis_common.h"
 #include "rotorbeam/analysis/sweep.h"
 #include "rotorbeam/io/provenance.h"
@@ -38,7 +39,9 @@ SweepOut RunSweep(const Case& in, const std::optional<std::vector<double>>& pitc
   if (omega && !pitch) {
     BadArgument("omega", "expected with pitch only (a speed sweep sets the rotor speed itself)");
   }
-  const Case c = WithOverrides(in, omega, sf);
+  const Case given = WithOverrides(in, omega, sf);
+  RequireFixedHub(given, "sweep");
+  const Case c = BladeCase(given, 0);  // blade 1's sweep
   SweepRequest request;
   request.equilibrium = NewtonOptions(max_iterations);
   CheckCount("modes", modes, 0, 200);  // as the CLI's --modes

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import rotorbeam
-from conftest import PITCH_LINK, PROPELLER, TWISTED, assert_json_close, without_provenance
+from conftest import CASES, PITCH_LINK, PROPELLER, TWISTED, assert_json_close, without_provenance
 
 
 @pytest.fixture(scope="module")
@@ -247,3 +247,25 @@ def test_options_are_checked(propeller):
         rotorbeam.modes(propeller, count=501)
     with pytest.raises(ValueError, match="shape_functions"):
         rotorbeam.modes(propeller, shape_functions="none")
+
+
+def test_blade_changes_equal_the_cli(cli, tmp_path):
+    # a lag damper inoperative on blade 3 of the articulated rotor: the case round-trips with
+    # its change, its modes are the CLI's, and blade 3's lag mode is less damped than blade 1's
+    data = rotorbeam.load_case(str(CASES / "articulated_rotor.yaml")).to_dict()
+    data["rotor"].pop("omega_profile", None)
+    lag = next(i for i, s in enumerate(data["root"]) if s.get("hinge") == "lag")
+    data["rotor"]["blade_changes"] = [{"blade": 3, "set": {f"root[{lag}].damping": 0.0}}]
+    case = rotorbeam.case_from_dict(data)
+    assert case.to_dict() == data
+    path = tmp_path / "case.yaml"
+    path.write_text(rotorbeam._case_text.to_yaml(data))
+    result = rotorbeam.modes(case, count=6)
+    assert_json_close(without_provenance(result.to_dict()),
+                      without_provenance(cli("modes", path, "--modes", "6", tmp=tmp_path)))
+    lag_damping = {m.blade: m.damping_ratio for m in result.modes if m.type == "lag"}
+    assert lag_damping[3] < 0.5 * lag_damping[1]  # structural damping is left
+    with pytest.raises(rotorbeam.InputError) as info:
+        data["rotor"]["blade_changes"][0]["set"] = {"root[0].dampin": 1.0}
+        rotorbeam.case_from_dict(data)
+    assert info.value.key_path == "rotor.blade_changes[0].set.root[0].dampin"

@@ -361,8 +361,9 @@ std::vector<EquilibriumResult> SolveRotorEquilibrium(const Model& model, double 
   for (int b = 0; b < model.blade_count(); ++b) {
     EquilibriumOptions o = options;
     o.blade = b;
-    const Eigen::VectorXd* start = b > 0 ? &out.back().q : nullptr;
-    out.push_back(SolveEquilibrium(model, omega, o, start));
+    // each blade from the previous one's equilibrium, if it has the same model
+    const bool same = b > 0 && &model.BladeModel(b) == &model.BladeModel(b - 1);
+    out.push_back(SolveEquilibrium(model.BladeModel(b), omega, o, same ? &out.back().q : nullptr));
     if (!out.back().converged) {
       if (model.blade_count() > 1) out.back().message += " (blade " + std::to_string(b + 1) + ")";
       break;

@@ -229,6 +229,7 @@ ModalBlade BuildBlade(const Model& model, int blade, const Eigen::VectorXd& z_eq
 // One blade's state: q, q', q'' and the algorithmic acceleration a, with buffers.
 struct ModalState {
   Eigen::VectorXd q, v, acc, a;
+  Eigen::VectorXd factors;  // the blade's load factors at the step's time
   double drive_torque = 0, drive_work = 0;  // [N m, J]
   Eigen::MatrixXd S_inv;  // (M_q + gamma' D_q + beta' K_q)^-1
   Eigen::VectorXd a_base, q_base, v_base, rhs;
@@ -293,23 +294,24 @@ ModalModel BuildModalModel(const Model& model, const ModalOptions& options) {
   ModalModel out;
   out.omega = HubRotationAt(model.rotor, 0.0).omega;
   out.modes = options.modes;
-  // Where gravity has no component in the rotor plane, the blades are identical.
-  const bool identical = model.rotor.gravity.head<2>().squaredNorm() == 0;
+  // Where gravity has no component in the rotor plane, blades of one model are identical.
+  const bool in_plane = model.rotor.gravity.head<2>().squaredNorm() > 0;
   for (int b = 0; b < model.blade_count(); ++b) {
-    if (identical && b > 0) {
+    const Model& blade = model.BladeModel(b);
+    if (!in_plane && b > 0 && &blade == &model.BladeModel(0)) {
       out.blades.push_back(out.blades.front());
       continue;
     }
     EquilibriumOptions eo = options.equilibrium;
     eo.blade = b;
-    const EquilibriumResult eq = SolveEquilibrium(model, out.omega, eo);
+    const EquilibriumResult eq = SolveEquilibrium(blade, out.omega, eo);
     out.equilibrium_iterations += eq.iterations;
     if (!eq.converged) {
       out.message = "modal model: no equilibrium to linearize about: " + eq.message;
       return out;
     }
     std::string message;
-    out.blades.push_back(BuildBlade(model, b, eq.q, out.omega, options.modes, &message));
+    out.blades.push_back(BuildBlade(blade, b, eq.q, out.omega, options.modes, &message));
     if (!message.empty()) {
       out.message = message;
       return out;
@@ -362,19 +364,19 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
   const double h = opt.dt / opt.substeps;
   const double c = (1 - p.alpha_f) / (1 - p.alpha_m);
   const double beta_p = h * h * p.beta * c, gamma_p = h * p.gamma * c;
-  Eigen::VectorXd factors(model.loads.size());
   std::vector<ModalState> states(nb);
-  LoadFactors(model, 0.0, &factors);
   for (int b = 0; b < nb; ++b) {
     const ModalBlade& mb = modal.blades[b];
     ModalState& s = states[b];
+    s.factors.resize(model.BladeModel(b).loads.size());
+    LoadFactors(model.BladeModel(b), 0.0, &s.factors);
     s.q = s.v = Eigen::VectorXd::Zero(N);
     // M_q q''_0 = f(0): zero at the equilibrium but for its residual.
-    s.acc = mb.M.ldlt().solve(mb.f0 + mb.G * GravityHub(model, b, 0.0) + mb.L * factors);
+    s.acc = mb.M.ldlt().solve(mb.f0 + mb.G * GravityHub(model, b, 0.0) + mb.L * s.factors);
     s.a = s.acc;
     s.S_inv = (mb.M + gamma_p * mb.D + beta_p * mb.K).partialPivLu().inverse();
     s.a_base = s.q_base = s.v_base = s.rhs = Eigen::VectorXd::Zero(N);
-    s.drive_torque = DriveTorque(mb, s, GravityHub(model, b, 0.0), factors);
+    s.drive_torque = DriveTorque(mb, s, GravityHub(model, b, 0.0), s.factors);
     ++res.factorizations;
   }
   const auto emit = [&](double t) {
@@ -385,7 +387,8 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
     out.omega = hub.omega;
     for (int b = 0; b < nb; ++b) {
       const ModalState& s = states[b];
-      out.blades.push_back(CalcModalSample(model, modal.blades[b], b, t, s.q, s.v, s.acc));
+      out.blades.push_back(
+          CalcModalSample(model.BladeModel(b), modal.blades[b], b, t, s.q, s.v, s.acc));
       out.blades.back().drive_work = s.drive_work;
     }
     sink(out);
@@ -395,17 +398,17 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
   for (long i = 0; i < outputs; ++i) {
     for (int k = 0; k < opt.substeps; ++k) {
       const double t1 = i * opt.dt + (k + 1) * h;
-      LoadFactors(model, t1, &factors);
       for (int b = 0; b < nb; ++b) {
         const ModalBlade& mb = modal.blades[b];
         ModalState& s = states[b];
+        LoadFactors(model.BladeModel(b), t1, &s.factors);
         // The step of Simulate on the linear eq. (2): one solve for x = q''_{n+1}.
         s.a_base = (p.alpha_f * s.acc - p.alpha_m * s.a) / (1 - p.alpha_m);
         s.q_base = s.q + h * s.v + (h * h * (0.5 - p.beta)) * s.a + (h * h * p.beta) * s.a_base;
         s.v_base = s.v + (h * (1 - p.gamma)) * s.a + (h * p.gamma) * s.a_base;
         s.rhs = mb.f0;
         s.rhs.noalias() += mb.G * GravityHub(model, b, t1);
-        s.rhs.noalias() += mb.L * factors;
+        s.rhs.noalias() += mb.L * s.factors;
         s.rhs.noalias() -= mb.D * s.v_base;
         s.rhs.noalias() -= mb.K * s.q_base;
         s.acc.noalias() = s.S_inv * s.rhs;
@@ -413,7 +416,7 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
         s.v = s.v_base + gamma_p * s.acc;
         s.a = s.a_base + c * s.acc;
         // The drive's work by the trapezoidal rule, at the constant speed omega.
-        const double torque = DriveTorque(mb, s, GravityHub(model, b, t1), factors);
+        const double torque = DriveTorque(mb, s, GravityHub(model, b, t1), s.factors);
         s.drive_work += 0.5 * h * modal.omega * (s.drive_torque + torque);
         s.drive_torque = torque;
       }

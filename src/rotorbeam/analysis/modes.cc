@@ -459,7 +459,8 @@ ModesResult SolveRotorModes(const Model& model, const std::vector<Eigen::VectorX
     return Eigen::Vector3d(Eigen::AngleAxisd(-psi, Eigen::Vector3d::UnitZ()) * model.rotor.gravity);
   };
   const auto same_blade = [&](int a, int b) {
-    return (hub_gravity(a) - hub_gravity(b)).norm() <= 1e-12 * model.rotor.gravity.norm() &&
+    return &model.BladeModel(a) == &model.BladeModel(b) &&
+           (hub_gravity(a) - hub_gravity(b)).norm() <= 1e-12 * model.rotor.gravity.norm() &&
            (q[a] - q[b]).norm() <= 1e-12 * std::max(1.0, q[a].norm());
   };
   std::vector<std::pair<int, size_t>> distinct;  // blade, index of its first mode
@@ -479,7 +480,7 @@ ModesResult SolveRotorModes(const Model& model, const std::vector<Eigen::VectorX
       }
       continue;
     }
-    ModesResult one = SolveModes(model, q[b], omega, count, b);
+    ModesResult one = SolveModes(model.BladeModel(b), q[b], omega, count, b);
     if (!one.ok) {
       one.message += q.size() > 1 ? " (blade " + std::to_string(b + 1) + ")" : "";
       return one;

@@ -29,7 +29,8 @@ Eigen::Vector3d TranslationAxis(SupportDirection d) {
 // Blade b's extended matrix into the rotor's: its own rows and columns at its offset, the
 // support's at the support's.
 void ScatterBlade(const Model& model, int blade, const SparseMatrix& A, Triplets* t) {
-  const int nz = model.free_dofs(), o = BladeOffset(model, blade), os = SupportOffset(model);
+  const int nz = model.BladeModel(blade).free_dofs(), o = BladeOffset(model, blade),
+            os = SupportOffset(model);
   const auto index = [&](int i) { return i < nz ? o + i : os + i - nz; };
   for (int col = 0; col < A.outerSize(); ++col)
     for (SparseMatrix::InnerIterator it(A, col); it; ++it)
@@ -39,16 +40,18 @@ void ScatterBlade(const Model& model, int blade, const SparseMatrix& A, Triplets
 
 }  // namespace
 
-int RotorDofs(const Model& model) {
-  return model.blade_count() * model.free_dofs() + model.support_count();
+int RotorDofs(const Model& model) { return SupportOffset(model) + model.support_count(); }
+
+int BladeOffset(const Model& model, int blade) {
+  int o = 0;
+  for (int b = 0; b < blade; ++b) o += model.BladeModel(b).free_dofs();
+  return o;
 }
 
-int BladeOffset(const Model& model, int blade) { return blade * model.free_dofs(); }
-
-int SupportOffset(const Model& model) { return model.blade_count() * model.free_dofs(); }
+int SupportOffset(const Model& model) { return BladeOffset(model, model.blade_count()); }
 
 Eigen::VectorXd BladeCoordinates(const Model& model, const Eigen::VectorXd& Z, int blade) {
-  const int nz = model.free_dofs(), ns = model.support_count();
+  const int nz = model.BladeModel(blade).free_dofs(), ns = model.support_count();
   Eigen::VectorXd x(nz + ns);
   x.head(nz) = Z.segment(BladeOffset(model, blade), nz);
   x.tail(ns) = Z.tail(ns);
@@ -58,7 +61,7 @@ Eigen::VectorXd BladeCoordinates(const Model& model, const Eigen::VectorXd& Z, i
 RotorEvaluation EvaluateRotor(const Model& model, const Eigen::VectorXd& Z,
                               const Eigen::VectorXd& Zd, const Eigen::VectorXd& Zdd,
                               const BladeDrive& hub, Jacobians jacobians) {
-  const int n = RotorDofs(model), nz = model.free_dofs(), ns = model.support_count();
+  const int n = RotorDofs(model), ns = model.support_count();
   const int os = SupportOffset(model);
   const bool matrices = jacobians == Jacobians::all;
   RotorEvaluation out;
@@ -67,9 +70,10 @@ RotorEvaluation EvaluateRotor(const Model& model, const Eigen::VectorXd& Z,
   for (int b = 0; b < model.blade_count(); ++b) {
     BladeDrive drive = hub;
     drive.azimuth = hub.azimuth + BladeAzimuth(model, b);
-    const Linearization lin =
-        EvaluateBlade(model, BladeCoordinates(model, Z, b), BladeCoordinates(model, Zd, b),
-                      BladeCoordinates(model, Zdd, b), drive, jacobians);
+    const int nz = model.BladeModel(b).free_dofs();
+    const Linearization lin = EvaluateBlade(
+        model.BladeModel(b), BladeCoordinates(model, Z, b), BladeCoordinates(model, Zd, b),
+        BladeCoordinates(model, Zdd, b), drive, jacobians);
     out.residual.segment(BladeOffset(model, b), nz) = lin.residual.head(nz);
     out.residual.tail(ns) += lin.residual.tail(ns);
     out.root_loads.push_back(lin.root_loads);
@@ -159,13 +163,14 @@ RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start,
 
 EquilibriumResult SolveReportedEquilibrium(const Model& model, double omega,
                                            const EquilibriumOptions& options) {
-  if (model.support_count() == 0) return SolveEquilibrium(model, omega, options);
+  const Model& first = model.BladeModel(0);
+  if (model.support_count() == 0) return SolveEquilibrium(first, omega, options);
   const std::vector<EquilibriumResult> eqs = SolveRotorEquilibrium(model, omega, options);
   EquilibriumResult out = eqs.front();
   if (!eqs.back().converged) return eqs.back();
   Eigen::VectorXd Z = Eigen::VectorXd::Zero(RotorDofs(model));
   for (int b = 0; b < model.blade_count(); ++b) {
-    Z.segment(BladeOffset(model, b), model.free_dofs()) = eqs[b].q;
+    Z.segment(BladeOffset(model, b), model.BladeModel(b).free_dofs()) = eqs[b].q;
   }
   BladeDrive hub;
   hub.omega = omega;
@@ -179,8 +184,8 @@ EquilibriumResult SolveReportedEquilibrium(const Model& model, double omega,
   out.q = BladeCoordinates(model, st.Z, 0);
   // the residual of blade 1's rows in the rotor's state
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(out.q.size());
-  out.residual = EvaluateBlade(model, out.q, zero, zero, SteadyDrive(model, omega), Jacobians::none)
-                     .residual.head(model.free_dofs())
+  out.residual = EvaluateBlade(first, out.q, zero, zero, SteadyDrive(first, omega), Jacobians::none)
+                     .residual.head(first.free_dofs())
                      .norm();
   return out;
 }
@@ -198,8 +203,9 @@ void RequireFixedHub(const Case& c, std::string_view analysis) {
 std::string DescribeRotorDof(const Model& model, int i) {
   const int os = SupportOffset(model);
   if (i >= os) return fmt::format("support {}", NameOf(model.support[i - os].direction));
-  const int b = i / model.free_dofs();
-  const std::string where = DescribeDof(model, i % model.free_dofs());
+  int b = 0;
+  while (BladeOffset(model, b + 1) <= i) ++b;
+  const std::string where = DescribeDof(model.BladeModel(b), i - BladeOffset(model, b));
   return model.blade_count() > 1 ? fmt::format("blade {}, {}", b + 1, where) : where;
 }
 

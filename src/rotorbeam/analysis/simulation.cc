@@ -208,7 +208,7 @@ BladeSample Sample(const Model& model, int blade, double t, const Eigen::VectorX
 // equations give there. False (and the message) when there is none.
 bool Start(const Model& model, const System& sys, int blade, const SimulationOptions& opt,
            State* s, std::string* message) {
-  const int n = sys.size(), nz = model.free_dofs();
+  const int n = sys.size();
   s->x = Eigen::VectorXd::Zero(n);
   s->xd = Eigen::VectorXd::Zero(n);
   if (opt.from_equilibrium) {
@@ -216,12 +216,12 @@ bool Start(const Model& model, const System& sys, int blade, const SimulationOpt
     for (int b = blade < 0 ? 0 : blade; b < (blade < 0 ? model.blade_count() : blade + 1); ++b) {
       EquilibriumOptions eo = opt.equilibrium;
       eo.blade = b;
-      const EquilibriumResult eq = SolveEquilibrium(model, omega0, eo);
+      const EquilibriumResult eq = SolveEquilibrium(model.BladeModel(b), omega0, eo);
       if (!eq.converged) {
         *message = "simulate: no equilibrium to start from: " + eq.message;
         return false;
       }
-      s->x.segment(blade < 0 ? BladeOffset(model, b) : 0, nz) = eq.q;
+      s->x.segment(blade < 0 ? BladeOffset(model, b) : 0, eq.q.size()) = eq.q;
     }
     if (blade < 0) {
       const RotorStatic st = SolveRotorStatic(model, s->x, HubDriveAt(model, 0.0));
@@ -259,12 +259,14 @@ SimulationResult Simulate(const Model& model, const SimulationOptions& opt,
   const bool coupled = ns > 0;
   // On a fixed hub one system per blade; on a support one for the rotor.
   std::vector<System> systems;
-  for (int b = 0; b < (coupled ? 1 : nb); ++b) systems.emplace_back(model, coupled ? -1 : b);
+  for (int b = 0; b < (coupled ? 1 : nb); ++b) {
+    systems.emplace_back(coupled ? model : model.BladeModel(b), coupled ? -1 : b);
+  }
   std::vector<State> states(systems.size());
   std::vector<Iteration> iterations(systems.size());
   for (size_t k = 0; k < systems.size(); ++k) {
-    if (!Start(model, systems[k], coupled ? -1 : static_cast<int>(k), opt, &states[k],
-               &res.message)) {
+    if (!Start(coupled ? model : model.BladeModel(static_cast<int>(k)), systems[k],
+               coupled ? -1 : static_cast<int>(k), opt, &states[k], &res.message)) {
       return res;
     }
   }
@@ -277,7 +279,7 @@ SimulationResult Simulate(const Model& model, const SimulationOptions& opt,
     if (coupled) {
       const State& s = states[0];
       for (int b = 0; b < nb; ++b) {
-        out.blades.push_back(Sample(model, b, t, BladeCoordinates(model, s.x, b),
+        out.blades.push_back(Sample(model.BladeModel(b), b, t, BladeCoordinates(model, s.x, b),
                                     BladeCoordinates(model, s.xd, b), s, b));
       }
       out.support = s.x.tail(ns);
@@ -285,7 +287,8 @@ SimulationResult Simulate(const Model& model, const SimulationOptions& opt,
       out.support_energy = CalcSupportEnergy(model, out.support, out.support_rate);
     } else {
       for (int b = 0; b < nb; ++b)
-        out.blades.push_back(Sample(model, b, t, states[b].x, states[b].xd, states[b], 0));
+        out.blades.push_back(
+            Sample(model.BladeModel(b), b, t, states[b].x, states[b].xd, states[b], 0));
     }
     sink(out);
   };

@@ -100,7 +100,8 @@ const Keys kCaseKeys = {"name", "rotor", "hub", "root", "blade", "force_elements
 const Keys kHubKeys = {"support"};
 const Keys kSupportKeys = {"x", "y", "z", "roll", "pitch"};
 const Keys kSupportAxisKeys = {"mass", "inertia", "stiffness", "damping"};
-const Keys kRotorKeys = {"omega", "blades", "gravity", "omega_profile"};
+const Keys kRotorKeys = {"omega", "blades", "gravity", "omega_profile", "blade_changes"};
+const Keys kBladeChangeKeys = {"blade", "set"};
 const Keys kOmegaProfileKeys = {"type", "omega", "duration", "points"};
 const Keys kRootStepKeys = {"offset",      "hinge",  "stiffness", "damping",
                             "neutral_deg", "rotate", "angle_deg", "rigid_body", "name"};
@@ -125,8 +126,9 @@ struct KeyTable {
   std::string_view path;  // of the map
   const Keys* keys;
 };
-const std::array<KeyTable, 20> kKeyTables = {{{"", &kCaseKeys},
+const std::array<KeyTable, 21> kKeyTables = {{{"", &kCaseKeys},
                                               {"rotor", &kRotorKeys},
+                                              {"rotor.blade_changes[i]", &kBladeChangeKeys},
                                               {"hub", &kHubKeys},
                                               {"hub.support", &kSupportKeys},
                                               {"hub.support.<direction>", &kSupportAxisKeys},
@@ -421,6 +423,8 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   Case ReadCase(const std::string& yaml) const;
+  /// The case of a loaded document (ReadCase's work after the YAML parser's).
+  Case ReadDocument(const YAML::Node& document) const;
   /// The section tables read so far, with their hashes (Case::inputs after the case file).
   const std::vector<CaseInput>& tables() const { return tables_; }
 
@@ -451,6 +455,14 @@ class Reader {
 
   Rotor ReadRotor(const YAML::Node& node, const std::string& path) const;
   std::vector<SupportAxisSpec> ReadHub(const YAML::Node& node, const std::string& path) const;
+  /// `rotor.blade_changes` of `document`, each blade's case made into `c`.
+  void ReadBladeChanges(const YAML::Node& node, const std::string& path,
+                        const YAML::Node& document, Case* c) const;
+  /// Sets `value` at the key path `segments` (from `k` on) of `node`; `where` names the
+  /// change in messages, `done` the part of the path walked.
+  void SetAtPath(YAML::Node node, const std::vector<std::string>& segments, std::size_t k,
+                 const YAML::Node& value, const YAML::Node& key, const std::string& where,
+                 const std::string& done) const;
   OmegaProfile ReadOmegaProfile(const YAML::Node& node, const std::string& path) const;
   std::vector<RootStep> ReadRoot(const YAML::Node& node, const std::string& path) const;
   RootStep ReadRootStep(const YAML::Node& node, const std::string& path) const;
@@ -788,6 +800,10 @@ Case Reader::ReadCase(const std::string& yaml) const {
   } catch (const YAML::Exception& e) {
     Fail(e.mark, "", fmt::format("YAML syntax error: {}", e.msg));
   }
+  return ReadDocument(document);
+}
+
+Case Reader::ReadDocument(const YAML::Node& document) const {
   const Map top(*this, document, "", kCaseKeys,
                 "a case (a map with the keys name, rotor, root, blade, model)");
   Case c;
@@ -806,7 +822,168 @@ Case Reader::ReadCase(const std::string& yaml) const {
     c.force_elements = ReadForceElements(*f, top.Path("force_elements"), c.root, axis);
   }
   if (const YAML::Node* model = top.Find("model")) c.model = ReadModel(*model, top.Path("model"));
+  const Map rotor(*this, top.Required("rotor"), top.Path("rotor"), kRotorKeys, "");
+  if (const YAML::Node* changes = rotor.Find("blade_changes")) {
+    ReadBladeChanges(*changes, rotor.Path("blade_changes"), document, &c);
+  }
   return c;
+}
+
+// A key path as messages print it, split at its dots: "blade", "sections[*]", "GJ".
+std::vector<std::string> SplitKeyPath(const std::string& path) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    out.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) return out;
+    start = dot + 1;
+  }
+}
+
+// The key path with each index ([3] or [*]) written [i], as AcceptedCaseKeys() lists it;
+// empty when an index is not a number or *.
+std::string KeyPattern(const std::string& path) {
+  std::string out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i] != '[') {
+      out += path[i];
+      continue;
+    }
+    const std::size_t close = path.find(']', i);
+    if (close == std::string::npos || close == i + 1) return {};
+    const std::string index = path.substr(i + 1, close - i - 1);
+    if (index != "*" && index.find_first_not_of("0123456789") != std::string::npos) return {};
+    out += "[i]";
+    i = close;
+  }
+  return out;
+}
+
+void Reader::SetAtPath(YAML::Node node, const std::vector<std::string>& segments, std::size_t k,
+                       const YAML::Node& value, const YAML::Node& key, const std::string& where,
+                       const std::string& done) const {
+  const std::string& segment = segments[k];
+  const std::size_t bracket = segment.find('[');
+  const std::string name = segment.substr(0, bracket);
+  const std::string here = done.empty() ? name : done + "." + name;
+  if (!node.IsMap()) Fail(key, where, fmt::format("{} is not a map in the case", done));
+  const bool last = k + 1 == segments.size() && bracket == std::string::npos;
+  if (last) {  // the value, given or not (a default)
+    node[name] = value;
+    return;
+  }
+  YAML::Node child;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == name) child = it->second;
+  }
+  if (!child) Fail(key, where, fmt::format("the case has no {} to change", here));
+  // the indices of this segment, in turn
+  std::vector<YAML::Node> level = {child};
+  std::string walked = here;
+  for (std::size_t i = bracket; i != std::string::npos && i < segment.size();) {
+    const std::size_t close = segment.find(']', i);
+    const std::string index = segment.substr(i + 1, close - i - 1);
+    std::vector<YAML::Node> next;
+    for (const YAML::Node& n : level) {
+      if (!n.IsSequence()) Fail(key, where, fmt::format("{} is not a list in the case", walked));
+      if (index == "*") {
+        for (std::size_t j = 0; j < n.size(); ++j) next.push_back(n[j]);
+        continue;
+      }
+      const std::size_t j = index.size() > 9 ? n.size() : std::stoul(index);
+      if (j >= n.size()) {
+        Fail(key, where, fmt::format("{} has {} entries in the case: there is no {}[{}]", walked,
+                                     n.size(), walked, j));
+      }
+      next.push_back(n[j]);
+    }
+    walked += "[" + index + "]";
+    level = std::move(next);
+    i = close + 1;
+  }
+  for (YAML::Node& n : level) {
+    if (k + 1 == segments.size()) {  // an indexed last segment: the list item itself
+      n = value;
+      continue;
+    }
+    SetAtPath(n, segments, k + 1, value, key, where, walked);
+  }
+}
+
+void Reader::ReadBladeChanges(const YAML::Node& node, const std::string& path,
+                              const YAML::Node& document, Case* c) const {
+  CheckList(node, path, 1, kMaxBlades, "blade changes");
+  std::vector<std::string> accepted = AcceptedCaseKeys();
+  std::sort(accepted.begin(), accepted.end());
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string item_path = Index(path, i);
+    const Map m(*this, node[i], item_path, kBladeChangeKeys,
+                "a blade change (a map with the keys blade and set)");
+    BladeChange change;
+    change.blade = ReadInteger(m.Required("blade"), m.Path("blade"), 1, c->rotor.blades) - 1;
+    for (std::size_t j = 0; j < c->blade_changes.size(); ++j) {
+      if (c->blade_changes[j].blade == change.blade) {
+        Fail(m.Required("blade"), m.Path("blade"),
+             fmt::format("blade {} is changed twice (first in {})", change.blade + 1,
+                         Index(path, j)));
+      }
+    }
+    const YAML::Node& set = m.Required("set");
+    const std::string set_path = m.Path("set");
+    if (!set.IsMap() || set.size() == 0) {
+      Fail(set, set_path,
+           fmt::format("expected a map of key paths to values (\"root[2].damping\": 0.0), got {}",
+                       Describe(set)));
+    }
+    // The blade's document: the case without its blade changes, the values set.
+    YAML::Node blade = YAML::Clone(document);
+    blade["rotor"].remove("blade_changes");
+    for (auto it = set.begin(); it != set.end(); ++it) {
+      const YAML::Node key = it->first;
+      const YAML::Node value = it->second;
+      if (!key.IsScalar()) Fail(key, set_path, fmt::format("expected a key path, got {}", Describe(key)));
+      const std::string& key_path = key.Scalar();
+      const std::string where = Member(set_path, Excerpt(key_path));
+      for (const auto& [given, text] : change.set) {
+        if (given == key_path) Fail(key, where, fmt::format("the key path '{}' is given twice", Excerpt(key_path)));
+      }
+      const std::string pattern = KeyPattern(key_path);
+      const std::string first = key_path.substr(0, key_path.find_first_of(".["));
+      if (first != "root" && first != "blade" && first != "force_elements") {
+        Fail(key, where,
+             fmt::format("a blade change sets values of the blade, its root chain and its force "
+                         "elements (key paths under root, blade, force_elements); '{}' is common "
+                         "to the rotor",
+                         Excerpt(key_path)));
+      }
+      if (pattern.empty() || !std::binary_search(accepted.begin(), accepted.end(), pattern)) {
+        Fail(key, where,
+             fmt::format("no such key path: '{}' (expected the key path of a value as messages "
+                         "print it, a list's items by [index] or [*]: root[2].damping, "
+                         "blade.sections[*].GJ)",
+                         Excerpt(key_path)));
+      }
+      SetAtPath(blade, SplitKeyPath(key_path), 0, value, key, where, "");
+      YAML::Emitter text;
+      text.SetMapFormat(YAML::Flow);
+      text.SetSeqFormat(YAML::Flow);
+      text << value;
+      change.set.emplace_back(key_path, text.c_str());
+    }
+    // Blade b's case: read as a case, its messages prefixed with the change's.
+    const std::size_t tables = tables_.size();
+    try {
+      c->changed_blades.push_back(ReadDocument(blade));
+    } catch (const InputError& e) {
+      throw InputError(e.file(), item_path,
+                       fmt::format("blade {} so changed: {}: {}", change.blade + 1, e.key_path(),
+                                   e.what_expected()),
+                       e.line(), e.column());
+    }
+    tables_.resize(tables);  // its section table is the case's, already listed
+    c->blade_changes.push_back(std::move(change));
+  }
 }
 
 Rotor Reader::ReadRotor(const YAML::Node& node, const std::string& path) const {

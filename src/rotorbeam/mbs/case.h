@@ -218,6 +218,14 @@ struct NameTable<ForceElementSpec::Type> {
        {ForceElementSpec::Type::bushing, "bushing"}}};
 };
 
+/// A departure of one blade from the common one (`rotor.blade_changes[i]`): values set at key
+/// paths of the case, as its messages print them (`root[2].damping`, `blade.sections[*].GJ`).
+struct BladeChange {
+  int blade = 0;  ///< 0-based
+  /// (key path, the value as YAML text) in the order given
+  std::vector<std::pair<std::string, std::string>> set;
+};
+
 struct Case {
   std::string name;
   std::string source;  ///< file name the case was read from (for messages)
@@ -230,6 +238,17 @@ struct Case {
   /// is fixed and each blade is a system of its own.
   std::vector<SupportAxisSpec> support;
   ModelOptions model;
+  /// `rotor.blade_changes`, and for each the case of its blade: this one with the changes
+  /// applied (and no blade changes of its own).
+  std::vector<BladeChange> blade_changes;
+  std::vector<Case> changed_blades;
 };
+
+/// Blade b's case (0-based): the case itself, or that of its blade change.
+inline const Case& BladeCase(const Case& c, int blade) {
+  for (std::size_t i = 0; i < c.blade_changes.size(); ++i)
+    if (c.blade_changes[i].blade == blade) return c.changed_blades[i];
+  return c;
+}
 
 }  // namespace rotorbeam

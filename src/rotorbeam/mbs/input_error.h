@@ -16,11 +16,13 @@ class InputError : public std::runtime_error {
       : std::runtime_error(Format(file, key_path, what_expected, line, column)),
         file_(std::move(file)),
         key_path_(std::move(key_path)),
+        what_expected_(std::move(what_expected)),
         line_(line),
         column_(column) {}
 
   const std::string& file() const { return file_; }
   const std::string& key_path() const { return key_path_; }
+  const std::string& what_expected() const { return what_expected_; }
   int line() const { return line_; }
   int column() const { return column_; }
 
@@ -38,6 +40,7 @@ class InputError : public std::runtime_error {
 
   std::string file_;
   std::string key_path_;
+  std::string what_expected_;
   int line_;
   int column_;
 };

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <numbers>
 
 #include "rotorbeam/math/rotation.h"
+#include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/structural_damping.h"
 #include "rotorbeam/section/section_table.h"
 
@@ -166,6 +168,33 @@ Model BuildModel(const Case& c) {
   }
   for (const ExternalLoad& l : c.blade.loads) AddPointLoad(&m, l.s, l.force, l.moment, l.time);
   m.D_ff = AssembleStructuralDamping(m, c.source);
+  // The changed blades: each its own model, with the hinges of this one (the outputs name
+  // them once for all blades).
+  if (!c.blade_changes.empty()) m.changed_index.assign(m.blade_count(), -1);
+  for (size_t i = 0; i < c.blade_changes.size(); ++i) {
+    Model changed = BuildModel(c.changed_blades[i]);
+    bool hinges = changed.hinge_count() == m.hinge_count();
+    for (int j = 0; hinges && j < m.hinge_count(); ++j)
+      hinges = changed.chain.hinges[j].name == m.chain.hinges[j].name;
+    const std::string path = fmt::format("rotor.blade_changes[{}]", i);
+    const int blade = c.blade_changes[i].blade + 1;
+    if (!hinges) {
+      throw InputError(c.source, path,
+                       fmt::format("blade {} so changed has other hinges than the others; a "
+                                   "blade change may change their values, not which hinges "
+                                   "there are",
+                                   blade));
+    }
+    if (changed.node_s != m.node_s) {
+      throw InputError(c.source, path,
+                       fmt::format("blade {} so changed has other mesh nodes than the others; "
+                                   "a blade change may not move them (blade.mesh, the axis "
+                                   "vertices and the section jumps place them)",
+                                   blade));
+    }
+    m.changed_index[c.blade_changes[i].blade] = static_cast<int>(m.changed.size());
+    m.changed.push_back(std::move(changed));
+  }
   return m;
 }
 

@@ -50,6 +50,17 @@ struct Model {
   double axis_length = 0;  ///< [m] arc length of the reference axis
   /// Structural damping D_ff of eq. (1) on the flexible DOFs; 0 x 0 when there is none.
   Eigen::SparseMatrix<double> D_ff;
+  /// The models of the blades that depart from this one (`rotor.blade_changes`), and per
+  /// blade the index of its own among them (-1, or empty: this one).
+  std::vector<Model> changed;
+  std::vector<int> changed_index;
+
+  /// Blade b's model: this one, or its changed one.
+  const Model& BladeModel(int blade) const {
+    return changed_index.empty() || changed_index[blade] < 0 ? *this : changed[changed_index[blade]];
+  }
+  /// Whether every blade has this model.
+  bool identical_blades() const { return changed.empty(); }
 
   int element_count() const { return static_cast<int>(elements.size()); }
   int full_dofs() const { return 10 * element_count() + kNodeDofs; }
@@ -88,7 +99,8 @@ Eigen::VectorXd ForceElementVariables(const Model& model, const std::vector<Forc
 /// nearest mesh node moved there), elements with their section points and point masses.
 Model BuildModel(const Case& c);
 
-/// Adds a force and moment (FFR) at arc length s [m] of the blade (eq. 16).
+/// Adds a force and moment (FFR) at arc length s [m] of the blade (eq. 16), to this model's
+/// blades (not to the changed ones).
 void AddPointLoad(Model* model, double s, const Eigen::Vector3d& force,
                   const Eigen::Vector3d& moment, const TimeFunction& time = {});
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rotorbeam/mbs/input_error.h"
+#include "rotorbeam/mbs/model.h"
 #include "support/source_dir.h"
 
 namespace rotorbeam {
@@ -264,6 +265,39 @@ TEST(CaseReader, MessageNamesFileLineColumnKeyPathAndExpectation) {
   EXPECT_EQ(e.column(), ColumnOf(yaml, "-3"));
   EXPECT_EQ(Message(e), "test.yaml:" + std::to_string(e.line()) + ":" + std::to_string(e.column()) +
                             ": blade.sections[1].GJ: expected a positive number, got -3");
+}
+
+// A blade change is the case with the values set at its key paths: blade 3's case equals the
+// case read with those values written into it, [*] setting every list item; the others keep
+// the common case, and the change's text is kept for writing the case back.
+TEST(CaseReader, ABladeChangeIsTheCaseWithItsValuesSet) {
+  const std::string changed =
+      Replace(Replace(Replace(kFullCase, "    damping: 0.5", "    damping: 0.0"), "GJ: 5.0e3",
+                      "GJ: 7.0e3"),
+              "GJ: 1.0e4", "GJ: 7.0e3");
+  const std::string base = Replace(
+      kFullCase, "  blades: 3\n",
+      "  blades: 3\n  blade_changes:\n    - { blade: 3, set: { \"root[1].damping\": 0.0, "
+      "\"blade.sections[*].GJ\": 7.0e3 } }\n");
+  const Case c = ReadCaseString(base, "test.yaml");
+  const Case expected = ReadCaseString(changed, "test.yaml");
+  ASSERT_EQ(c.blade_changes.size(), 1u);
+  EXPECT_EQ(c.blade_changes[0].blade, 2);
+  EXPECT_EQ(c.blade_changes[0].set,
+            (std::vector<std::pair<std::string, std::string>>{{"root[1].damping", "0.0"},
+                                                              {"blade.sections[*].GJ", "7.0e3"}}));
+  const Case& third = BladeCase(c, 2);
+  EXPECT_EQ(third.root[1].damping, expected.root[1].damping);
+  ASSERT_EQ(third.blade.sections.size(), expected.blade.sections.size());
+  for (std::size_t i = 0; i < third.blade.sections.size(); ++i) {
+    EXPECT_EQ(third.blade.sections[i].GJ, expected.blade.sections[i].GJ) << i;
+    EXPECT_EQ(third.blade.sections[i].I00, expected.blade.sections[i].I00) << i;
+  }
+  EXPECT_EQ(expected.blade.sections[0].GJ, 7.0e3);
+  EXPECT_TRUE(third.blade_changes.empty());
+  EXPECT_EQ(&BladeCase(c, 0), &c);
+  EXPECT_EQ(c.root[1].damping, 0.5);
+  EXPECT_EQ(c.inputs.size(), 1u);
 }
 
 TEST(CaseReader, DuplicateKeyIsAnErrorAtItsSecondOccurrence) {
@@ -644,8 +678,9 @@ TEST(CaseReader, FileErrorsAndFileSource) {
   std::filesystem::remove(path);
 }
 
-// validation/bad_input/: every file listed in expectations.txt is refused with a message that
-// contains its expected text, and every file in the folder is listed.
+// validation/bad_input/: every file listed in expectations.txt is refused, by the reader or the
+// model builder (which knows the mesh), with a message that contains its expected text, and
+// every file in the folder is listed.
 TEST(CaseReader, BadInputFolderMatchesItsExpectations) {
   const std::filesystem::path dir = testing::SourcePath("validation/bad_input");
   std::ifstream list(dir / "expectations.txt");
@@ -660,7 +695,7 @@ TEST(CaseReader, BadInputFolderMatchesItsExpectations) {
     const std::string expected = line.substr(tab + 1);
     listed.insert(file);
     try {
-      ReadCaseFile((dir / file).string());
+      BuildModel(ReadCaseFile((dir / file).string()));
       ADD_FAILURE() << file << " was accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
