@@ -11,6 +11,7 @@
 #include <Eigen/SparseLU>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "rotorbeam/analysis/blade_system.h"
 #include "rotorbeam/analysis/campbell.h"
@@ -184,9 +185,14 @@ void BM_Campbell(benchmark::State& state) {
 }
 
 // The articulated test blade (three hinges, a rigid body, structural damping) with a tip pulse.
-rotorbeam::Model PulsedArticulatedBlade(int elements) {
+// The articulated test blade(s) of `blades` x `elements` at 40 rad/s, on the hub support given,
+// with a tip pulse just after the start.
+rotorbeam::Model PulsedArticulatedRotor(int blades, int elements,
+                                        std::vector<rotorbeam::SupportAxisSpec> support = {}) {
   rotorbeam::Case c = rotorbeam::testing::ArticulatedBladeCase(kOmega);
+  c.rotor.blades = blades;
   c.blade.mesh.elements = elements;
+  c.support = std::move(support);
   rotorbeam::Model model = rotorbeam::BuildModel(c);
   rotorbeam::TimeFunction pulse;
   pulse.type = rotorbeam::TimeFunction::Type::pulse;
@@ -197,15 +203,12 @@ rotorbeam::Model PulsedArticulatedBlade(int elements) {
   return model;
 }
 
-// Time integration of the articulated blade (three hinges, a rigid body, structural damping)
-// at 40 rad/s, 1 deg azimuth steps, free vibration after a tip pulse: the cost of one blade
-// step (residual evaluations, a factorization now and then), per step; 4 blades cost 4 times
-// that (each blade is its own system). Counter: Newton iterations per step.
-void BM_SimulateStep(benchmark::State& state) {
-  const rotorbeam::Model model = PulsedArticulatedBlade(static_cast<int>(state.range(0)));
+// `steps` steps of 1 deg azimuth, timed; counters: steps and Newton iterations per step.
+// Time / steps is the cost of a step (the start's equilibrium is included, ~2%).
+void TimeSteps(benchmark::State& state, const rotorbeam::Model& model, int steps_per_run) {
   rotorbeam::SimulationOptions o;
   o.dt = 3.14159265 / 180 / kOmega;
-  o.t_end = 200 * o.dt;
+  o.t_end = steps_per_run * o.dt;
   long steps = 0, iterations = 0;
   for (auto _ : state) {
     const rotorbeam::SimulationResult r =
@@ -217,18 +220,37 @@ void BM_SimulateStep(benchmark::State& state) {
     steps += r.steps;
     iterations += r.iterations;
   }
-  // Time / steps is the cost of a step (the start's equilibrium is included, ~2%).
   state.counters["steps"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
   state.counters["iterations_per_step"] = static_cast<double>(iterations) / std::max(1L, steps);
+}
+
+// Time integration of the articulated blade (three hinges, a rigid body, structural damping)
+// at 40 rad/s, 1 deg azimuth steps, free vibration after a tip pulse: the cost of one blade
+// step (residual evaluations, a factorization now and then), per step; 4 blades on a fixed
+// hub cost 4 times that (each blade is its own system). Counter: Newton iterations per step.
+void BM_SimulateStep(benchmark::State& state) {
+  const rotorbeam::Model model = PulsedArticulatedRotor(1, static_cast<int>(state.range(0)));
+  TimeSteps(state, model, 200);
   state.counters["model_elements"] = model.element_count();
   state.SetComplexityN(state.range(0));
+}
+
+// The same rotor of B blades of N elements on a hub support (x and y springs and masses):
+// the blades and the support integrated as one system, the cost of one rotor step, to set
+// beside B times BM_SimulateStep.
+void BM_SimulateCoupledStep(benchmark::State& state) {
+  TimeSteps(state,
+            PulsedArticulatedRotor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                                   {{rotorbeam::SupportDirection::x, 500.0, 2.0e6, 5.0e3},
+                                    {rotorbeam::SupportDirection::y, 400.0, 1.5e6, 4.0e3}}),
+            100);
 }
 
 // Building the modal model of one blade: equilibrium, linearization, the 10 lowest modes of
 // (K, M), the projections and the output derivatives (central differences).
 void BM_BuildModalModel(benchmark::State& state) {
-  const rotorbeam::Model model = PulsedArticulatedBlade(static_cast<int>(state.range(0)));
+  const rotorbeam::Model model = PulsedArticulatedRotor(1, static_cast<int>(state.range(0)));
   rotorbeam::ModalOptions mo;
   mo.modes = 10;
   for (auto _ : state) {
@@ -246,7 +268,7 @@ void BM_BuildModalModel(benchmark::State& state) {
 // One step of the modal model of BM_SimulateStep's blade (10 modes; the model built outside
 // the timed loop), 3600 steps of 1 deg, every step an output (sink empty), per step.
 void BM_SimulateModalStep(benchmark::State& state) {
-  const rotorbeam::Model model = PulsedArticulatedBlade(static_cast<int>(state.range(0)));
+  const rotorbeam::Model model = PulsedArticulatedRotor(1, static_cast<int>(state.range(0)));
   rotorbeam::ModalOptions mo;
   mo.modes = 10;
   const rotorbeam::ModalModel modal = rotorbeam::BuildModalModel(model, mo);
@@ -297,6 +319,14 @@ BENCHMARK(BM_Modes)->Apply(ElementCounts)->Unit(benchmark::kMillisecond)->Comple
 BENCHMARK(BM_Campbell)->Arg(10)->Arg(20)->Arg(40)->ArgName("N")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimulateStep)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->ArgName("N")
     ->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_SimulateCoupledStep)
+    ->Args({1, 20})
+    ->Args({2, 20})
+    ->Args({4, 20})
+    ->Args({4, 10})
+    ->Args({4, 40})
+    ->ArgNames({"B", "N"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildModalModel)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->ArgName("N")
     ->Unit(benchmark::kMillisecond)->Complexity();
 BENCHMARK(BM_SimulateModalStep)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->ArgName("N")

@@ -10,7 +10,10 @@
 # y mode (18.4 rad/s) near 24.5 rad/s.
 #
 # A collective tip load after 0.2 s sets the hub bouncing on its vertical spring with the
-# blades' collective flap; the rotor's symmetry keeps x and y at rest.
+# blades' collective flap; the rotor's symmetry keeps x and y at rest. With the blade change
+# below un-commented (blade 4's lag damper inoperative) the blades differ, the load moves the
+# hub in the plane too, and at this speed that motion grows (about e^(0.45 t) over 10 s):
+# ground resonance. At 16 rad/s it decays.
 # Try: rotorbeam equilibrium cases/hub_support.yaml
 #      rotorbeam simulate cases/hub_support.yaml --t-end 2 --dt 0.005 --out hub-support
 name: hub-support-rotor
@@ -18,6 +21,8 @@ rotor:
   omega: 21.9
   blades: 4
   gravity: [0, 0, -9.81]
+  # blade_changes:
+  #   - { blade: 4, set: { "root[2].damping": 0.0 } }
 hub:
   support:
     x: { mass: 8026.6, stiffness: 1.2405e6, damping: 51078.7 }   # kg, N/m, N s/m

@@ -23,49 +23,61 @@ std::vector<SimulationSample> Record(const Model& m, const SimulationOptions& o)
   return out;
 }
 
-// One blade, so stiff that it is rigid (its lowest bending frequency is ~100 times the
-// support's), clamped at the hub centre, on an undamped isotropic support. The blade's
-// centrifugal force F = m_b Omega^2 L/2 turns with it, so the hub is a mass m = m_s + m_b on
-// springs k under a rotating force: m x'' + k x = F cos(Omega t), m y'' + k y = F sin(Omega t).
-// From the static state at t = 0 (x = F/k, at rest):
-//   x = A cos(Omega t) + (F/k - A) cos(w t),  y = A sin(Omega t) - A (Omega/w) sin(w t),
-// A = F / (k - m Omega^2), w^2 = k/m. The support's coordinates are exact (a sliding joint
-// has no geometric nonlinearity), so the difference is the integrator's phase error,
-// (w h)^2/12 per radian: 5 periods at 400 steps each leave ~1e-3 of the amplitude, held to
-// 5e-3. The energy less the drive's work: the trapezoidal rule's O(h^2) error of it
-// (halving h quarters it), 1e-4 of the drive's work at these steps, held to 2e-4.
-TEST(HubSupport, AnUnbalancedRotorWhirlsAsAMassOnSpringsUnderARotatingForce) {
+// A blade so stiff that it is rigid (its lowest bending frequency is ~100 times the
+// support's), 2 m long, 1 kg/m, clamped at the hub centre, at 20 rad/s.
+constexpr double kOmega = 20.0, kLength = 2.0, kMassPerLength = 1.0;
+Case RigidBladeCase() {
   testing::UniformBeam b;
-  b.length = 2.0;
-  b.I00 = 1.0;
+  b.length = kLength;
+  b.I00 = kMassPerLength;
   b.EA = 1e12;
   b.EI_flap = b.EI_lag = 1e10;
   b.GJ = 1e8;
   b.I20 = b.I02 = 1e-4;
   b.elements = 4;
-  const double omega = 20.0, m_s = 98.0, k = 1.0e5;
-  Case c = testing::UniformBeamCase(b, omega);
-  c.support = {{SupportDirection::x, m_s, k, 0.0}, {SupportDirection::y, m_s, k, 0.0}};
+  return testing::UniformBeamCase(b, kOmega);
+}
+
+// An unbalanced rotor on an undamped isotropic support (mass m_s, springs k): a resultant
+// centrifugal force F turning with blade 1 makes the hub a mass m on springs k under a
+// rotating force, m x'' + k x = F cos(Omega t), m y'' + k y = F sin(Omega t). From the static
+// state at t = 0 (x = F/k, at rest):
+//   x = A cos(Omega t) + (F/k - A) cos(w t),  y = A sin(Omega t) - A (Omega/w) sin(w t),
+// A = F / (k - m Omega^2), w^2 = k/m. The support's coordinates are exact (a sliding joint
+// has no geometric nonlinearity), so the difference is the integrator's phase error,
+// (w h)^2/12 per radian: 5 periods at 400 steps each leave ~1e-3 of the amplitude, held to
+// 5e-3. Returns the record.
+std::vector<SimulationSample> ExpectWhirl(const Case& c, double m, double F, double k) {
   const Model model = BuildModel(c);
-  const double m_b = b.I00 * b.length, m = m_s + m_b, F = m_b * omega * omega * b.length / 2;
-  const double w = std::sqrt(k / m), A = F / (k - m * omega * omega);
+  const double w = std::sqrt(k / m), A = F / (k - m * kOmega * kOmega);
   SimulationOptions o;
   o.rho_inf = 1.0;
   const double period = 2 * std::numbers::pi / w;
   o.dt = period / 400;
   o.t_end = 5 * period;
   const std::vector<SimulationSample> rec = Record(model, o);
-  ASSERT_EQ(rec.front().support.size(), 2);
+  EXPECT_EQ(rec.front().support.size(), 2);
   double error = 0;
   for (const SimulationSample& s : rec) {
-    const double x = A * std::cos(omega * s.t) + (F / k - A) * std::cos(w * s.t);
-    const double y = A * std::sin(omega * s.t) - A * (omega / w) * std::sin(w * s.t);
+    const double x = A * std::cos(kOmega * s.t) + (F / k - A) * std::cos(w * s.t);
+    const double y = A * std::sin(kOmega * s.t) - A * (kOmega / w) * std::sin(w * s.t);
     error = std::max({error, std::abs(s.support(0) - x), std::abs(s.support(1) - y)});
   }
   EXPECT_NEAR(rec.front().support(0), F / k, 1e-6 * F / k);  // the static start
   EXPECT_LT(error, 5e-3 * std::abs(A));
-  // and the energy balance: the drive feeds the whirl
-  double range = 0;
+  return rec;
+}
+
+// One rigid blade: its centrifugal force F = m_b Omega^2 L/2 turns with it, m = m_s + m_b.
+// And the energy less the drive's work: the trapezoidal rule's O(h^2) error of it (halving h
+// quarters it), 1e-4 of the drive's work at these steps, held to 2e-4.
+TEST(HubSupport, AnUnbalancedRotorWhirlsAsAMassOnSpringsUnderARotatingForce) {
+  const double m_s = 98.0, k = 1.0e5, m_b = kMassPerLength * kLength;
+  Case c = RigidBladeCase();
+  c.support = {{SupportDirection::x, m_s, k, 0.0}, {SupportDirection::y, m_s, k, 0.0}};
+  const std::vector<SimulationSample> rec =
+      ExpectWhirl(c, m_s + m_b, m_b * kOmega * kOmega * kLength / 2, k);
+  double range = 0;  // the drive feeds the whirl
   for (const SimulationSample& s : rec)
     range = std::max(range, std::abs(s.blades[0].drive_work));
   EXPECT_GT(range, 0.0);
@@ -73,46 +85,22 @@ TEST(HubSupport, AnUnbalancedRotorWhirlsAsAMassOnSpringsUnderARotatingForce) {
     EXPECT_NEAR(s.EnergyLessDriveWork(), rec.front().EnergyLessDriveWork(), 2e-4 * range) << s.t;
 }
 
-// Dissimilar blades: three rigid blades (as above) on the isotropic support, blade 1 heavier
-// by dm (a blade change of its sections' mass). The blades' centrifugal forces cancel but for
-// the excess, F = dm L Omega^2 L/2 along blade 1, turning with the rotor: the whirl of the
-// unbalanced rotor above with m = m_s + 3 m_b + dm L and the same tolerances.
+// Dissimilar blades: three rigid blades on the isotropic support, blade 1 heavier by dm per
+// metre (a blade change of its sections' mass). Their centrifugal forces cancel but for the
+// excess, F = dm L Omega^2 L/2 along blade 1: the unbalanced rotor's whirl with
+// m = m_s + 3 m_b + dm L.
 TEST(HubSupport, AHeavierBladeWhirlsTheRotorAsItsExcessMass) {
-  testing::UniformBeam b;
-  b.length = 2.0;
-  b.I00 = 1.0;
-  b.EA = 1e12;
-  b.EI_flap = b.EI_lag = 1e10;
-  b.GJ = 1e8;
-  b.I20 = b.I02 = 1e-4;
-  b.elements = 4;
-  const double omega = 20.0, m_s = 94.0, k = 1.0e5, dm = 0.5;  // dm [kg/m]
-  Case c = testing::UniformBeamCase(b, omega);
+  const double m_s = 94.0, k = 1.0e5, dm = 0.5;
+  Case c = RigidBladeCase();
   c.rotor.blades = 3;
   c.support = {{SupportDirection::x, m_s, k, 0.0}, {SupportDirection::y, m_s, k, 0.0}};
   Case heavy = c;
   for (SectionStation& st : heavy.blade.sections) st.I00 += dm;
   c.blade_changes = {{0, {{"blade.sections[*].I00", "1.5"}}}};
   c.changed_blades = {heavy};
-  const Model model = BuildModel(c);
-  ASSERT_FALSE(model.identical_blades());
-  const double m = m_s + 3 * b.I00 * b.length + dm * b.length;
-  const double F = dm * b.length * omega * omega * b.length / 2;
-  const double w = std::sqrt(k / m), A = F / (k - m * omega * omega);
-  SimulationOptions o;
-  o.rho_inf = 1.0;
-  const double period = 2 * std::numbers::pi / w;
-  o.dt = period / 400;
-  o.t_end = 5 * period;
-  const std::vector<SimulationSample> rec = Record(model, o);
-  double error = 0;
-  for (const SimulationSample& s : rec) {
-    const double x = A * std::cos(omega * s.t) + (F / k - A) * std::cos(w * s.t);
-    const double y = A * std::sin(omega * s.t) - A * (omega / w) * std::sin(w * s.t);
-    error = std::max({error, std::abs(s.support(0) - x), std::abs(s.support(1) - y)});
-  }
-  EXPECT_NEAR(rec.front().support(0), F / k, 1e-6 * F / k);
-  EXPECT_LT(error, 5e-3 * std::abs(A));
+  ASSERT_FALSE(BuildModel(c).identical_blades());
+  ExpectWhirl(c, m_s + 3 * kMassPerLength * kLength + dm * kLength,
+              dm * kLength * kOmega * kOmega * kLength / 2, k);
 }
 
 // Three articulated blades (flap, lag and pitch hinges with springs, a rigid body) on an

@@ -1,4 +1,10 @@
-rotor: { omega: 20.0, blades: 3, gravity: [0, 0, -9.81] }
+rotor:
+  omega: 20.0
+  blades: 3
+  gravity: [0, 0, -9.81]
+  blade_changes:
+    - { blade: 2, set: { "root[1].damping": 0.0, "blade.sections[*].I00": 5.5 } }
+    - { blade: 3, set: { "blade.sections[1].GJ": 2.0e4, "root[0].offset": [0.31, 0, 0] } }
 hub:
   support:
     x: { mass: 500.0, stiffness: 1.0e6, damping: 2.0e3 }
