@@ -1,5 +1,6 @@
 # Independent references (analytic formulas, published tables) and the tests that compare.
-add_library(rotorbeam_reference reference/propeller_moment.cc reference/uh60a.cc)
+add_library(rotorbeam_reference reference/propeller_moment.cc reference/uh60a.cc
+            reference/ground_resonance.cc)
 target_include_directories(rotorbeam_reference PUBLIC ${PROJECT_SOURCE_DIR}/validation)
 target_link_libraries(rotorbeam_reference PUBLIC rotorbeam_mbs)
 rotorbeam_warnings(rotorbeam_reference)
@@ -9,7 +10,7 @@ if(ROTORBEAM_TESTS)
   rotorbeam_test(validation_test
     SOURCES propeller_moment_test.cc cantilever_test.cc campbell_test.cc bent_axis_test.cc
             articulated_blade_test.cc simulation_test.cc structural_damping_test.cc
-            equilibrium_test.cc pitch_link_test.cc hub_support_test.cc
+            equilibrium_test.cc pitch_link_test.cc hub_support_test.cc ground_resonance_test.cc
     LIBS rotorbeam_reference rotorbeam_report)
 
   # The UH-60A case against the fan plot, its mesh convergence and surrogate sensitivity.

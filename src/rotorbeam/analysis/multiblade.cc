@@ -1,0 +1,70 @@
+#include "rotorbeam/analysis/multiblade.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+
+namespace rotorbeam {
+
+MultibladeCoordinate MultibladeCoordinateOf(int blades, int m) {
+  if (m == 0) return {0, false};
+  if (blades % 2 == 0 && m == blades - 1) return {blades / 2, false};  // differential
+  return {(m + 1) / 2, m % 2 == 0};
+}
+
+MultibladeTransform MakeMultibladeTransform(int blades, int per_blade, int support, double psi) {
+  const int n = blades * per_blade + support;
+  MultibladeTransform t;
+  t.T = Eigen::MatrixXd::Zero(n, n);
+  t.T_psi = t.T;
+  t.T_psipsi = t.T;
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(per_blade, per_blade);
+  for (int b = 0; b < blades; ++b) {
+    const double psi_b = psi + 2 * std::numbers::pi * b / blades;
+    for (int m = 0; m < blades; ++m) {
+      const MultibladeCoordinate c = MultibladeCoordinateOf(blades, m);
+      double f = 1, f1 = 0, f2 = 0;  // the coordinate's function of psi_b and its derivatives
+      if (c.order > 0 && 2 * c.order == blades) {
+        f = b % 2 == 0 ? 1 : -1;  // (-1)^b, independent of psi
+      } else if (c.order > 0) {
+        const double a = c.order * psi_b, w = c.order;
+        f = c.sine ? std::sin(a) : std::cos(a);
+        f1 = c.sine ? w * std::cos(a) : -w * std::sin(a);
+        f2 = -w * w * f;
+      }
+      t.T.block(b * per_blade, m * per_blade, per_blade, per_blade) = f * I;
+      t.T_psi.block(b * per_blade, m * per_blade, per_blade, per_blade) = f1 * I;
+      t.T_psipsi.block(b * per_blade, m * per_blade, per_blade, per_blade) = f2 * I;
+    }
+  }
+  t.T.bottomRightCorner(support, support).setIdentity();
+  return t;
+}
+
+MultibladeSystem ToMultiblade(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
+                              const Eigen::MatrixXd& K, int blades, int per_blade, int support,
+                              double psi, double omega) {
+  const MultibladeTransform t = MakeMultibladeTransform(blades, per_blade, support, psi);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(t.T);
+  MultibladeSystem q;
+  q.M = lu.solve(M * t.T);
+  q.D = lu.solve(2 * omega * M * t.T_psi + D * t.T);
+  q.K = lu.solve(omega * omega * M * t.T_psipsi + omega * D * t.T_psi + K * t.T);
+  return q;
+}
+
+Eigen::VectorXcd SecondOrderEigenvalues(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
+                                        const Eigen::MatrixXd& K) {
+  // The first-order form x' = A x, x = (q, q'), A = [0 I; -M^-1 K  -M^-1 D], through its
+  // inverse A^-1 = [-K^-1 D  -K^-1 M; I 0], whose eigenvalues are 1/lambda: the lowest modes
+  // come out accurate relative to themselves however stiff the highest are.
+  const int n = static_cast<int>(M.rows());
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  B.topLeftCorner(n, n) = -lu.solve(D);
+  B.topRightCorner(n, n) = -lu.solve(M);
+  B.bottomLeftCorner(n, n).setIdentity();
+  return Eigen::EigenSolver<Eigen::MatrixXd>(B, false).eigenvalues().cwiseInverse();
+}
+
+}  // namespace rotorbeam
