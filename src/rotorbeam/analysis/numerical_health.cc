@@ -172,6 +172,16 @@ std::vector<std::string> CheckNumericalHealth(const Case& c, const Model& model,
         "(I00, I20, I02), point masses or rigid bodies, or elements of very different lengths",
         cond, limits.mass_condition));
   }
+  // A changed blade's own warnings, those it shares with the others said once.
+  for (std::size_t i = 0; i < c.blade_changes.size(); ++i) {
+    const int blade = c.blade_changes[i].blade;
+    for (const std::string& w :
+         CheckNumericalHealth(c.changed_blades[i], model.BladeModel(blade), limits)) {
+      if (std::find(out.begin(), out.end(), w) == out.end()) {
+        out.push_back(fmt::format("blade {} (rotor.blade_changes[{}]): {}", blade + 1, i, w));
+      }
+    }
+  }
   return out;
 }
 

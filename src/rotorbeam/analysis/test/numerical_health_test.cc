@@ -84,6 +84,22 @@ TEST(NumericalHealth, APropertyChangingByMoreThanAThousandBetweenStationsWarns) 
   EXPECT_FALSE(Mentions(w, "costs digits"));
 }
 
+// A changed blade is checked too: its own warnings name it and its change, the others'
+// (the common blade's) are said once.
+TEST(NumericalHealth, AChangedBladeIsCheckedAndNamed) {
+  testing::UniformBeam b;
+  b.elements = 4;
+  Case c = testing::UniformBeamCase(b);
+  c.rotor.blades = 3;
+  Case slip = c;
+  slip.blade.sections[1].I00 = slip.blade.sections[0].I00 * 2e3;
+  c.blade_changes = {{1, {{"blade.sections[1].I00", "2000"}}}};
+  c.changed_blades = {slip};
+  const std::vector<std::string> w = CheckNumericalHealth(c, BuildModel(c));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(Mentions(w, "blade 2 (rotor.blade_changes[0]): blade.sections[1].I00 = 2000")) << w[0];
+}
+
 TEST(NumericalHealth, AJumpAtOneStationIsOnlyCheckedForItsCostInDigits) {
   // A quasi-rigid cuff beside a flexible blade (cases/propeller_moment.yaml has one): two
   // stations at one s, the mass 1e5 and the stiffness 1e5 times the blade's.
