@@ -108,7 +108,7 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
                                             .hi = 1e6, .max_count = kMaxPoints});
   Case c = LoadCase(path, opt);
   RequireFixedHub(c, "sweep");
-  c = Case(BladeCase(c, 0));  // the sweep is blade 1's
+  c = BladeCase(c, 0);  // the sweep is blade 1's
   const std::vector<std::string> warnings = WarnIfUnhealthy(c, BuildModel(c));
   SweepRequest request;
   request.parameter = pitch ? SweepParameter::pitch : SweepParameter::omega;

@@ -247,6 +247,41 @@ TEST(ArticulatedBlade, ModeShapesAreTheMotionInTheHubFrameHingesIncluded) {
   EXPECT_EQ(nodes, m.element_count() + 1);
 }
 
+// A changed blade's mode shapes are in its own frame: blade 2 pitched by 30 deg through a
+// blade change has the mode-shape rows of a one-blade rotor pitched so (frequencies and the
+// motion along its own span basis), not those of blade 1's basis.
+TEST(ArticulatedBlade, AChangedBladesModeShapesAreInItsOwnFrame) {
+  RootStep pitch;
+  pitch.kind = RootStep::Kind::rotate;
+  pitch.rotate = RotateAxis::pitch;
+  Case base = RigidArticulatedCase(0.3 * HingeInertia() * kOmega * kOmega, 0.0);
+  base.root.push_back(pitch);
+  Case pitched = base;
+  pitched.root.back().angle_deg = 30.0;
+  Case c = base;
+  c.rotor.blades = 2;
+  c.blade_changes = {{1, {{"root[3].angle_deg", "30.0"}}}};
+  c.changed_blades = {pitched};
+  // the rows (after the mode, blade and multiplicity columns) of one blade's modes
+  const auto rows_of = [](const Case& rotor, int blade) {
+    const Model m = BuildModel(rotor);
+    std::vector<Eigen::VectorXd> q;
+    for (const EquilibriumResult& e : SolveRotorEquilibrium(m, kOmega)) q.push_back(e.q);
+    const ModesResult modes = SolveRotorModes(m, q, kOmega, 3);
+    std::vector<std::string> header;
+    std::vector<std::vector<double>> out;
+    for (const auto& row : CsvRows(ModeShapesCsv(m, modes), &header))
+      if (static_cast<int>(row[1]) == blade + 1) out.emplace_back(row.begin() + 3, row.end());
+    return out;
+  };
+  const auto changed = rows_of(c, 1), alone = rows_of(pitched, 0);
+  ASSERT_EQ(changed.size(), alone.size());
+  ASSERT_FALSE(changed.empty());
+  for (size_t i = 0; i < changed.size(); ++i)
+    for (size_t j = 0; j < changed[i].size(); ++j)
+      EXPECT_NEAR(changed[i][j], alone[i][j], 1e-6 * (1 + std::abs(alone[i][j]))) << i << " " << j;
+}
+
 // The slopes of a bending mode: rot_flap = d(u_flap)/ds and rot_lag = d(u_lag)/ds (central
 // differences of the nodal translations, to the mesh's O(h^2)), on the cantilever's first
 // flap and first lag modes. (The two columns were swapped.)

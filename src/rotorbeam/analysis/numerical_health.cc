@@ -176,7 +176,7 @@ std::vector<std::string> CheckNumericalHealth(const Case& c, const Model& model,
   for (std::size_t i = 0; i < c.blade_changes.size(); ++i) {
     const int blade = c.blade_changes[i].blade;
     for (const std::string& w :
-         CheckNumericalHealth(c.changed_blades[i], model.BladeModel(blade), limits)) {
+         CheckNumericalHealth(BladeCase(c, blade), model.BladeModel(blade), limits)) {
       if (std::find(out.begin(), out.end(), w) == out.end()) {
         out.push_back(fmt::format("blade {} (rotor.blade_changes[{}]): {}", blade + 1, i, w));
       }

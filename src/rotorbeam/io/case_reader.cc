@@ -874,10 +874,14 @@ void Reader::SetAtPath(YAML::Node node, const std::vector<std::string>& segments
     return;
   }
   YAML::Node child;
+  bool found = false;
   for (auto it = node.begin(); it != node.end(); ++it) {
-    if (it->first.IsScalar() && it->first.Scalar() == name) child = it->second;
+    if (it->first.IsScalar() && it->first.Scalar() == name) {
+      child = it->second;
+      found = true;
+    }
   }
-  if (!child) Fail(key, where, fmt::format("the case has no {} to change", here));
+  if (!found) Fail(key, where, fmt::format("the case has no {} to change", here));
   // the indices of this segment, in turn
   std::vector<YAML::Node> level = {child};
   std::string walked = here;
@@ -981,7 +985,16 @@ void Reader::ReadBladeChanges(const YAML::Node& node, const std::string& path,
                                    e.what_expected()),
                        e.line(), e.column());
     }
-    tables_.resize(tables);  // its section table is the case's, already listed
+    // Its section table: listed once, whether the case's own or another the change names.
+    const std::vector<CaseInput> read(tables_.begin() + static_cast<std::ptrdiff_t>(tables),
+                                      tables_.end());
+    tables_.resize(tables);
+    for (const CaseInput& t : read) {
+      const bool listed = std::any_of(tables_.begin(), tables_.end(), [&](const CaseInput& x) {
+        return x.file == t.file && x.sha256 == t.sha256;
+      });
+      if (!listed) tables_.push_back(t);
+    }
     c->blade_changes.push_back(std::move(change));
   }
 }

@@ -244,11 +244,25 @@ struct Case {
   std::vector<Case> changed_blades;
 };
 
-/// Blade b's case (0-based): the case itself, or that of its blade change.
-inline const Case& BladeCase(const Case& c, int blade) {
-  for (std::size_t i = 0; i < c.blade_changes.size(); ++i)
-    if (c.blade_changes[i].blade == blade) return c.changed_blades[i];
-  return c;
+/// Blade b's case (0-based): the case itself, or that of its blade change with what is
+/// common to the rotor taken from the case (rotor, hub support, model options, name, source
+/// and input files): a command line's --omega changes the case's rotor, and every blade's.
+inline Case BladeCase(const Case& c, int blade) {
+  for (std::size_t i = 0; i < c.blade_changes.size(); ++i) {
+    if (c.blade_changes[i].blade != blade) continue;
+    Case out = c.changed_blades[i];
+    out.name = c.name;
+    out.source = c.source;
+    out.inputs = c.inputs;
+    out.rotor = c.rotor;
+    out.support = c.support;
+    out.model = c.model;
+    return out;
+  }
+  Case out = c;
+  out.blade_changes.clear();
+  out.changed_blades.clear();
+  return out;
 }
 
 }  // namespace rotorbeam

@@ -172,7 +172,7 @@ Model BuildModel(const Case& c) {
   // them once for all blades).
   if (!c.blade_changes.empty()) m.changed_index.assign(m.blade_count(), -1);
   for (size_t i = 0; i < c.blade_changes.size(); ++i) {
-    Model changed = BuildModel(c.changed_blades[i]);
+    Model changed = BuildModel(BladeCase(c, c.blade_changes[i].blade));
     bool hinges = changed.hinge_count() == m.hinge_count();
     for (int j = 0; hinges && j < m.hinge_count(); ++j)
       hinges = changed.chain.hinges[j].name == m.chain.hinges[j].name;

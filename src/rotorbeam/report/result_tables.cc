@@ -41,7 +41,9 @@ std::string ModeShapesCsv(const Model& model, const ModesResult& modes) {
       // span basis of the element outboard of it (the last element's at the tip); the
       // rotations as the slopes of the flap and lag translations: rot_flap = d(u_flap)/ds
       // is the rotation about -lag, rot_lag = d(u_lag)/ds the rotation about flap.
-      const SpanBasis b = SpanBasisAt(model, std::min(i, model.element_count() - 1));
+      // blade b's modes are in its own floating frame (its root chain may differ)
+      const SpanBasis b =
+          SpanBasisAt(model.BladeModel(m.blade), std::min(i, model.element_count() - 1));
       const Eigen::Vector3d t = m.nodes.row(i).head<3>().transpose().real();
       const Eigen::Vector3d r = m.nodes.row(i).tail<3>().transpose().real();
       out += fmt::format(

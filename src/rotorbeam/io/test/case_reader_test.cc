@@ -286,7 +286,7 @@ TEST(CaseReader, ABladeChangeIsTheCaseWithItsValuesSet) {
   EXPECT_EQ(c.blade_changes[0].set,
             (std::vector<std::pair<std::string, std::string>>{{"root[1].damping", "0.0"},
                                                               {"blade.sections[*].GJ", "7.0e3"}}));
-  const Case& third = BladeCase(c, 2);
+  const Case third = BladeCase(c, 2);
   EXPECT_EQ(third.root[1].damping, expected.root[1].damping);
   ASSERT_EQ(third.blade.sections.size(), expected.blade.sections.size());
   for (std::size_t i = 0; i < third.blade.sections.size(); ++i) {
@@ -295,9 +295,25 @@ TEST(CaseReader, ABladeChangeIsTheCaseWithItsValuesSet) {
   }
   EXPECT_EQ(expected.blade.sections[0].GJ, 7.0e3);
   EXPECT_TRUE(third.blade_changes.empty());
-  EXPECT_EQ(&BladeCase(c, 0), &c);
-  EXPECT_EQ(c.root[1].damping, 0.5);
+  EXPECT_EQ(BladeCase(c, 0).root[1].damping, 0.5);
+  EXPECT_TRUE(BladeCase(c, 0).blade_changes.empty());
   EXPECT_EQ(c.inputs.size(), 1u);
+  EXPECT_EQ(third.inputs.size(), 1u);  // the case's file, for the provenance of blade 3's results
+  // what is common to the rotor is the case's, also when it is changed after reading (the
+  // command line's --omega and --shape-functions): every blade's model has it
+  Case overridden = c;
+  overridden.rotor.omega = 12.5;
+  overridden.model.shape_functions = ShapeFunctions::translational;
+  const Model m = BuildModel(overridden);
+  EXPECT_EQ(m.BladeModel(2).rotor.omega, 12.5);
+  EXPECT_EQ(m.BladeModel(2).options.shape_functions, ShapeFunctions::translational);
+  // a key path through a map the case does not have
+  const InputError e = ErrorOf(Replace(
+      kFullCase, "  blades: 3\n",
+      "  blades: 3\n  blade_changes:\n    - { blade: 2, set: { \"root[0].rigid_body.mass\": 2.0 } }\n"));
+  EXPECT_EQ(e.key_path(), "rotor.blade_changes[0].set.root[0].rigid_body.mass");
+  EXPECT_NE(Message(e).find("the case has no root[0].rigid_body to change"), std::string::npos)
+      << Message(e);
 }
 
 TEST(CaseReader, DuplicateKeyIsAnErrorAtItsSecondOccurrence) {
