@@ -207,7 +207,6 @@ int RunCampbell(const std::string& path, const AnalysisOptions& opt,
 
 int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt) {
   RequireFixedHub(c, "campbell");
-  c = BladeCase(c, 0);  // the Campbell diagram is blade 1's
   const std::vector<double> omega = ParseRange(
       copt.omega_range.empty() ? fmt::format("0:{}:11", c.rotor.omega) : copt.omega_range,
       {.name = "--omega-range", .unit = "rad/s, COUNT >= 2", .lo = 0, .hi = 1e6, .ascending = true,

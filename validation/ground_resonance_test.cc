@@ -63,17 +63,12 @@ struct Multiblade {
 // rotorbeam's rotor at speed omega about its steady state, at hub angle psi, in multiblade
 // coordinates.
 Multiblade RotorbeamMultiblade(const Model& model, double omega, double psi) {
-  const std::vector<EquilibriumResult> eqs = SolveRotorEquilibrium(model, omega);
-  EXPECT_TRUE(eqs.back().converged) << eqs.back().message;
-  Eigen::VectorXd Z = Eigen::VectorXd::Zero(RotorDofs(model));
-  for (int b = 0; b < model.blade_count(); ++b)
-    Z.segment(BladeOffset(model, b), model.free_dofs()) = eqs[b].q;
   BladeDrive hub;
   hub.omega = omega;
   hub.azimuth = psi;
-  const RotorStatic st = SolveRotorStatic(model, Z, hub);
+  const RotorStatic st = SolveRotorSteadyState(model, hub, {}).rotor;
   EXPECT_TRUE(st.converged) << st.message;
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(Z.size());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(st.Z.size());
   const RotorEvaluation e = EvaluateRotor(model, st.Z, zero, zero, hub, Jacobians::all);
   Multiblade out;
   out.system = ToMultiblade(Eigen::MatrixXd(e.M), Eigen::MatrixXd(e.D), Eigen::MatrixXd(e.K),

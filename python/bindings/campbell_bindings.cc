@@ -41,7 +41,7 @@ CampbellOut RunCampbell(const Case& in, const std::optional<std::vector<double>>
   } else {
     w = SpeedRange(0, c.rotor.omega, 11);  // the CLI's default 0:omega:11
   }
-  const Model m = BuildModel(BladeCase(c, 0));  // blade 1's Campbell diagram
+  const Model m = BuildModel(c);
   CampbellResult result;
   bool interrupted_by_python = false;
   {

@@ -212,9 +212,8 @@ py::dict ModelDict(const ModelOptions& m) {
 py::dict HubDict(const std::vector<SupportAxisSpec>& support) {
   py::dict directions;
   for (const SupportAxisSpec& a : support) {
-    const bool rotation = a.direction == SupportDirection::roll || a.direction == SupportDirection::pitch;
     py::dict x;
-    x[rotation ? "inertia" : "mass"] = a.inertia;
+    x[IsRotation(a.direction) ? "inertia" : "mass"] = a.inertia;
     x["stiffness"] = a.stiffness;
     x["damping"] = a.damping;
     directions[py::str(std::string(NameOf(a.direction)))] = x;

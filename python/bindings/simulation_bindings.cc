@@ -1,7 +1,6 @@
 // simulate() in Python, run from a Case exactly as the CLI runs `simulate`
 // (app/simulate.cc); the time series as NumPy arrays, and to_dict() = --json.
 
-#include <fmt/format.h>
 #include <optional>
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
@@ -143,11 +142,10 @@ void RegisterSimulation(py::module_& m) {
           [](const SimulationOut& s) {
             py::dict d;
             for (size_t k = 0; k < s.support.size(); ++k) {
-              const bool rotation =
-                  s.support[k] == SupportDirection::roll || s.support[k] == SupportDirection::pitch;
-              d[py::str(fmt::format("{}_{}", NameOf(s.support[k]), rotation ? "deg" : "m"))] =
-                  Series(s, [k, rotation](const SimulationSample& x) {
-                    return x.support(static_cast<Eigen::Index>(k)) * (rotation ? kDeg : 1.0);
+              const double factor = SupportCoordinateFactor(s.support[k]);
+              d[py::str(SupportCoordinateName(s.support[k]))] =
+                  Series(s, [k, factor](const SimulationSample& x) {
+                    return x.support(static_cast<Eigen::Index>(k)) * factor;
                   });
             }
             return d;

@@ -87,9 +87,10 @@ void LabelBranches(std::vector<CampbellBranch>* branches) {
 
 }  // namespace
 
-CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omega, int count,
+CampbellResult SolveCampbell(const Model& rotor, const std::vector<double>& omega, int count,
                              const ProgressFn& progress, const ContinueFn& keep_going,
                              const EquilibriumOptions& equilibrium) {
+  const Model& model = rotor.BladeModel(0);  // the diagram is blade 1's
   CampbellResult res;
   res.omega = omega;
   // Branches may leave the lowest `count` as the speed changes: two modes more are solved

@@ -52,8 +52,9 @@ using ContinueFn = std::function<bool()>;
 /// every label unique. When `keep_going` returns
 /// false the sweep ends after that speed: `interrupted`, `omega` the speeds completed, the
 /// branches labelled at the last of them. `equilibrium` sets each speed's Newton iteration
-/// (its `tangent` is the sweep's own: the last speed's).
-CampbellResult SolveCampbell(const Model& model, const std::vector<double>& omega, int count,
+/// (its `tangent` is the sweep's own: the last speed's). The diagram is blade 1's
+/// (`rotor.BladeModel(0)`).
+CampbellResult SolveCampbell(const Model& rotor, const std::vector<double>& omega, int count,
                              const ProgressFn& progress = nullptr,
                              const ContinueFn& keep_going = nullptr,
                              const EquilibriumOptions& equilibrium = {});

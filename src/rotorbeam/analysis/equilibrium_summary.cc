@@ -1,7 +1,6 @@
 #include "rotorbeam/analysis/equilibrium_summary.h"
 
 #include <cmath>
-#include <fmt/format.h>
 #include <numbers>
 
 namespace rotorbeam {
@@ -33,10 +32,8 @@ EquilibriumSummary Summarize(const Model& model, const EquilibriumResult& eq) {
   if (eq.q.size() == model.extended_dofs()) {  // on a support (SolveReportedEquilibrium)
     for (int k = 0; k < model.support_count(); ++k) {
       const SupportDirection d = model.support[k].direction;
-      const bool rotation = d == SupportDirection::roll || d == SupportDirection::pitch;
-      const double x = eq.q(model.SupportIndex(k));
-      s.support.emplace_back(fmt::format("{}_{}", NameOf(d), rotation ? "deg" : "m"),
-                             rotation ? x * 180.0 / std::numbers::pi : x);
+      s.support.emplace_back(SupportCoordinateName(d),
+                             eq.q(model.SupportIndex(k)) * SupportCoordinateFactor(d));
     }
   }
   return s;

@@ -242,12 +242,19 @@ Eigen::Vector3d GravityHub(const Model& model, int blade, double t) {
   return {c * g(0) + s * g(1), -s * g(0) + c * g(1), g(2)};  // R_z(psi)^T g_inertial
 }
 
-// The drive torque of the state, the last row of the root loads' expansion.
-double DriveTorque(const ModalBlade& mb, const ModalState& s, const Eigen::Vector3d& g,
-                   const Eigen::VectorXd& factors) {
-  const int r = kRootRows - 1;
-  return mb.root_0(r) + mb.Root_z.row(r).dot(s.q) + mb.Root_v.row(r).dot(s.v) +
-         mb.Root_a.row(r).dot(s.acc) + mb.Root_g.row(r).dot(g) + mb.Root_c.row(r).dot(factors);
+// The root force, moment and drive torque (RootVector's rows) of the state (q, q', q''),
+// hub gravity g and load factors c, from their expansion about the equilibrium.
+Eigen::Matrix<double, kRootRows, 1> RootExpansion(const ModalBlade& mb, const Eigen::VectorXd& q,
+                                                  const Eigen::VectorXd& v,
+                                                  const Eigen::VectorXd& a,
+                                                  const Eigen::Vector3d& g,
+                                                  const Eigen::VectorXd& c) {
+  return mb.root_0 + mb.Root_z * q + mb.Root_v * v + mb.Root_a * a + mb.Root_g * g +
+         mb.Root_c * c;
+}
+
+double DriveTorque(const ModalBlade& mb, const ModalState& s, const Eigen::Vector3d& g) {
+  return RootExpansion(mb, s.q, s.v, s.acc, g, s.factors)(kRootRows - 1);
 }
 
 void LoadFactors(const Model& model, double t, Eigen::VectorXd* c) {
@@ -332,8 +339,7 @@ BladeSample CalcModalSample(const Model& model, const ModalBlade& mb, int blade,
   out.tip_displacement = tip.head<3>();
   out.tip_elastic_twist = tip(3);
   out.hinges = mb.hinges_0 + mb.Hinges * q;
-  const Eigen::Matrix<double, 7, 1> y = mb.root_0 + mb.Root_z * q + mb.Root_v * v +
-                                        mb.Root_a * a + mb.Root_g * g + mb.Root_c * c;
+  const Eigen::Matrix<double, kRootRows, 1> y = RootExpansion(mb, q, v, a, g, c);
   out.root_loads.force = y.head<3>();
   out.root_loads.moment = y.segment<3>(3);
   out.drive_torque = y(6);
@@ -376,7 +382,7 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
     s.a = s.acc;
     s.S_inv = (mb.M + gamma_p * mb.D + beta_p * mb.K).partialPivLu().inverse();
     s.a_base = s.q_base = s.v_base = s.rhs = Eigen::VectorXd::Zero(N);
-    s.drive_torque = DriveTorque(mb, s, GravityHub(model, b, 0.0), s.factors);
+    s.drive_torque = DriveTorque(mb, s, GravityHub(model, b, 0.0));
     ++res.factorizations;
   }
   const auto emit = [&](double t) {
@@ -407,7 +413,8 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
         s.q_base = s.q + h * s.v + (h * h * (0.5 - p.beta)) * s.a + (h * h * p.beta) * s.a_base;
         s.v_base = s.v + (h * (1 - p.gamma)) * s.a + (h * p.gamma) * s.a_base;
         s.rhs = mb.f0;
-        s.rhs.noalias() += mb.G * GravityHub(model, b, t1);
+        const Eigen::Vector3d g = GravityHub(model, b, t1);
+        s.rhs.noalias() += mb.G * g;
         s.rhs.noalias() += mb.L * s.factors;
         s.rhs.noalias() -= mb.D * s.v_base;
         s.rhs.noalias() -= mb.K * s.q_base;
@@ -416,7 +423,7 @@ SimulationResult SimulateModal(const Model& model, const ModalModel& modal,
         s.v = s.v_base + gamma_p * s.acc;
         s.a = s.a_base + c * s.acc;
         // The drive's work by the trapezoidal rule, at the constant speed omega.
-        const double torque = DriveTorque(mb, s, GravityHub(model, b, t1), s.factors);
+        const double torque = DriveTorque(mb, s, g);
         s.drive_work += 0.5 * h * modal.omega * (s.drive_torque + torque);
         s.drive_torque = torque;
       }

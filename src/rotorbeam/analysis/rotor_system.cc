@@ -10,20 +10,10 @@ namespace {
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
-// Unit vector of a support translation in the airframe; zero for the rotations.
-Eigen::Vector3d TranslationAxis(SupportDirection d) {
-  switch (d) {
-    case SupportDirection::x:
-      return Eigen::Vector3d::UnitX();
-    case SupportDirection::y:
-      return Eigen::Vector3d::UnitY();
-    case SupportDirection::z:
-      return Eigen::Vector3d::UnitZ();
-    case SupportDirection::roll:
-    case SupportDirection::pitch:
-      break;
-  }
-  return Eigen::Vector3d::Zero();
+// The weight of a support direction's mass along it (none on a rotation's inertia) [N].
+double SupportWeight(const Model& model, const SupportAxisSpec& a, double load_factor) {
+  if (IsRotation(a.direction)) return 0.0;
+  return a.inertia * load_factor * model.rotor.gravity.dot(SupportAxis(a.direction));
 }
 
 // Blade b's extended matrix into the rotor's: its own rows and columns at its offset, the
@@ -63,7 +53,7 @@ RotorEvaluation EvaluateRotor(const Model& model, const Eigen::VectorXd& Z,
                               const BladeDrive& hub, Jacobians jacobians) {
   const int n = RotorDofs(model), ns = model.support_count();
   const int os = SupportOffset(model);
-  const bool matrices = jacobians == Jacobians::all;
+  const bool stiffness = jacobians != Jacobians::none, matrices = jacobians == Jacobians::all;
   RotorEvaluation out;
   out.residual = Eigen::VectorXd::Zero(n);
   Triplets tk, td, tm;
@@ -78,8 +68,9 @@ RotorEvaluation EvaluateRotor(const Model& model, const Eigen::VectorXd& Z,
     out.residual.tail(ns) += lin.residual.tail(ns);
     out.root_loads.push_back(lin.root_loads);
     out.drive_torque.push_back(lin.drive_torque);
-    if (!matrices) continue;
+    if (!stiffness) continue;
     ScatterBlade(model, b, lin.K, &tk);
+    if (!matrices) continue;
     ScatterBlade(model, b, lin.D, &td);
     ScatterBlade(model, b, lin.M, &tm);
   }
@@ -87,21 +78,22 @@ RotorEvaluation EvaluateRotor(const Model& model, const Eigen::VectorXd& Z,
   for (int k = 0; k < ns; ++k) {
     const SupportAxisSpec& a = model.support[k];
     const int i = os + k;
-    const double weight =
-        a.inertia * hub.load_factor * model.rotor.gravity.dot(TranslationAxis(a.direction));
-    out.residual(i) += a.inertia * Zdd(i) + a.damping * Zd(i) + a.stiffness * Z(i) - weight;
-    if (!matrices) continue;
+    out.residual(i) += a.inertia * Zdd(i) + a.damping * Zd(i) + a.stiffness * Z(i) -
+                       SupportWeight(model, a, hub.load_factor);
+    if (!stiffness) continue;
     tk.emplace_back(i, i, a.stiffness);
+    if (!matrices) continue;
     td.emplace_back(i, i, a.damping);
     tm.emplace_back(i, i, a.inertia);
   }
-  if (!matrices) return out;
+  if (!stiffness) return out;
   const auto build = [n](const Triplets& t) {
     SparseMatrix m(n, n);
     m.setFromTriplets(t.begin(), t.end());
     return m;
   };
   out.K = build(tk);
+  if (!matrices) return out;
   out.D = build(td);
   out.M = build(tm);
   return out;
@@ -113,9 +105,7 @@ SupportEnergy CalcSupportEnergy(const Model& model, const Eigen::VectorXd& s,
   for (int k = 0; k < model.support_count(); ++k) {
     const SupportAxisSpec& a = model.support[k];
     e.kinetic += 0.5 * a.inertia * s_d(k) * s_d(k);
-    e.potential += 0.5 * a.stiffness * s(k) * s(k) -
-                   a.inertia * load_factor * model.rotor.gravity.dot(TranslationAxis(a.direction)) *
-                       s(k);
+    e.potential += 0.5 * a.stiffness * s(k) * s(k) - SupportWeight(model, a, load_factor) * s(k);
   }
   return e;
 }
@@ -137,7 +127,7 @@ RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start,
   RotorStatic out;
   out.Z = start;
   for (out.iterations = 1; out.iterations <= kMaxIterations; ++out.iterations) {
-    const RotorEvaluation e = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::all);
+    const RotorEvaluation e = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::stiffness);
     const SparseMatrix K = P.transpose() * e.K * P;
     Eigen::SparseLU<SparseMatrix> lu(K);
     if (lu.info() != Eigen::Success) {
@@ -161,20 +151,32 @@ RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start,
   return out;
 }
 
+RotorSteadyState SolveRotorSteadyState(const Model& model, const BladeDrive& hub,
+                                       const EquilibriumOptions& options) {
+  RotorSteadyState out;
+  out.blades = SolveRotorEquilibrium(model, hub.omega, options);
+  if (!out.blades.back().converged) {
+    out.rotor.message = out.blades.back().message;
+    return out;
+  }
+  Eigen::VectorXd Z = Eigen::VectorXd::Zero(RotorDofs(model));
+  for (int b = 0; b < model.blade_count(); ++b) {
+    Z.segment(BladeOffset(model, b), model.BladeModel(b).free_dofs()) = out.blades[b].q;
+  }
+  out.rotor = SolveRotorStatic(model, Z, hub);
+  return out;
+}
+
 EquilibriumResult SolveReportedEquilibrium(const Model& model, double omega,
                                            const EquilibriumOptions& options) {
   const Model& first = model.BladeModel(0);
   if (model.support_count() == 0) return SolveEquilibrium(first, omega, options);
-  const std::vector<EquilibriumResult> eqs = SolveRotorEquilibrium(model, omega, options);
-  EquilibriumResult out = eqs.front();
-  if (!eqs.back().converged) return eqs.back();
-  Eigen::VectorXd Z = Eigen::VectorXd::Zero(RotorDofs(model));
-  for (int b = 0; b < model.blade_count(); ++b) {
-    Z.segment(BladeOffset(model, b), model.BladeModel(b).free_dofs()) = eqs[b].q;
-  }
   BladeDrive hub;
   hub.omega = omega;
-  const RotorStatic st = SolveRotorStatic(model, Z, hub);
+  const RotorSteadyState steady = SolveRotorSteadyState(model, hub, options);
+  if (!steady.blades.back().converged) return steady.blades.back();
+  const RotorStatic& st = steady.rotor;
+  EquilibriumResult out = steady.blades.front();
   out.iterations += st.iterations;
   if (!st.converged) {
     out.converged = false;

@@ -37,7 +37,7 @@ Eigen::VectorXd BladeCoordinates(const Model& model, const Eigen::VectorXd& Z, i
 /// The rotor's equations at one instant; `hub` is the drive of the hub (azimuth: the hub
 /// angle), each blade's azimuth follows from it.
 struct RotorEvaluation {
-  SparseMatrix K, D, M;  ///< empty unless Jacobians::all
+  SparseMatrix K, D, M;  ///< K unless Jacobians::none, D and M with Jacobians::all
   Eigen::VectorXd residual;
   std::vector<RootLoads> root_loads;  ///< per blade
   std::vector<double> drive_torque;   ///< per blade [N m]
@@ -67,6 +67,16 @@ struct RotorStatic {
   std::string message;  ///< why it failed
 };
 RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start, const BladeDrive& hub);
+
+/// The rotor's static state from scratch at the hub's drive `hub` (speed, hub angle): every
+/// blade's equilibrium on a fixed hub (SolveRotorEquilibrium, stopping at a blade that fails),
+/// then SolveRotorStatic from them; `rotor` is not converged if a blade's equilibrium failed.
+struct RotorSteadyState {
+  std::vector<EquilibriumResult> blades;
+  RotorStatic rotor;
+};
+RotorSteadyState SolveRotorSteadyState(const Model& model, const BladeDrive& hub,
+                                       const EquilibriumOptions& options);
 
 /// The equilibrium that `equilibrium` reports: blade 1's (SolveEquilibrium) on a fixed hub;
 /// on a support, blade 1's in the rotor's static state at hub angle 0 (SolveRotorStatic after

@@ -211,27 +211,27 @@ bool Start(const Model& model, const System& sys, int blade, const SimulationOpt
   const int n = sys.size();
   s->x = Eigen::VectorXd::Zero(n);
   s->xd = Eigen::VectorXd::Zero(n);
-  if (opt.from_equilibrium) {
-    const double omega0 = HubRotationAt(model.rotor, 0.0).omega;
-    for (int b = blade < 0 ? 0 : blade; b < (blade < 0 ? model.blade_count() : blade + 1); ++b) {
-      EquilibriumOptions eo = opt.equilibrium;
-      eo.blade = b;
-      const EquilibriumResult eq = SolveEquilibrium(model.BladeModel(b), omega0, eo);
-      if (!eq.converged) {
-        *message = "simulate: no equilibrium to start from: " + eq.message;
-        return false;
-      }
-      s->x.segment(blade < 0 ? BladeOffset(model, b) : 0, eq.q.size()) = eq.q;
+  if (opt.from_equilibrium && blade >= 0) {  // one blade on a fixed hub
+    EquilibriumOptions eo = opt.equilibrium;
+    eo.blade = blade;
+    const EquilibriumResult eq = SolveEquilibrium(model, HubRotationAt(model.rotor, 0.0).omega, eo);
+    if (!eq.converged) {
+      *message = "simulate: no equilibrium to start from: " + eq.message;
+      return false;
     }
-    if (blade < 0) {
-      const RotorStatic st = SolveRotorStatic(model, s->x, HubDriveAt(model, 0.0));
-      if (!st.converged) {
-        *message = "simulate: no static state of the rotor on its support to start from: " +
-                   st.message;
-        return false;
-      }
-      s->x = st.Z;
+    s->x = eq.q;
+  } else if (opt.from_equilibrium) {  // the rotor on its support
+    const RotorSteadyState steady = SolveRotorSteadyState(model, HubDriveAt(model, 0.0), opt.equilibrium);
+    if (!steady.blades.back().converged) {
+      *message = "simulate: no equilibrium to start from: " + steady.blades.back().message;
+      return false;
     }
+    if (!steady.rotor.converged) {
+      *message = "simulate: no static state of the rotor on its support to start from: " +
+                 steady.rotor.message;
+      return false;
+    }
+    s->x = steady.rotor.Z;
   }
   // The initial accelerations: R is linear in x'', M x''_0 = -R(x_0, x'_0, 0).
   const RotorEvaluation e =

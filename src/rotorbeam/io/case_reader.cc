@@ -1025,8 +1025,7 @@ std::vector<SupportAxisSpec> Reader::ReadHub(const YAML::Node& node,
   for (const EnumName<SupportDirection>& d : NameTable<SupportDirection>::names) {
     const YAML::Node* n = m.Find(d.name);
     if (n == nullptr) continue;
-    const bool translation = d.value == SupportDirection::x || d.value == SupportDirection::y ||
-                             d.value == SupportDirection::z;
+    const bool translation = !IsRotation(d.value);
     const std::string_view inertia = translation ? "mass" : "inertia";
     const Map a(*this, *n, m.Path(d.name), kSupportAxisKeys,
                 fmt::format("a support direction (a map with the keys {}, stiffness, damping)",

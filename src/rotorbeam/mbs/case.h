@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,6 +60,28 @@ struct SupportAxisSpec {
   double stiffness = 0.0;  ///< [N/m] or [N m/rad]
   double damping = 0.0;    ///< [N s/m] or [N m s/rad]
 };
+
+/// Whether a support direction turns (roll, pitch) rather than slides (x, y, z).
+constexpr bool IsRotation(SupportDirection d) {
+  return d == SupportDirection::roll || d == SupportDirection::pitch;
+}
+
+/// The airframe axis a support direction slides along or turns about: x (x, roll), y (y,
+/// pitch: about the rolled y) or z.
+inline Eigen::Vector3d SupportAxis(SupportDirection d) {
+  return d == SupportDirection::x || d == SupportDirection::roll    ? Eigen::Vector3d::UnitX()
+         : d == SupportDirection::y || d == SupportDirection::pitch ? Eigen::Vector3d::UnitY()
+                                                                    : Eigen::Vector3d::UnitZ();
+}
+
+/// A support coordinate as results name it, with its unit ("x_m", "roll_deg"), and the factor
+/// from its value [m, rad] to that unit.
+inline std::string SupportCoordinateName(SupportDirection d) {
+  return std::string(NameOf(d)) + (IsRotation(d) ? "_deg" : "_m");
+}
+constexpr double SupportCoordinateFactor(SupportDirection d) {
+  return IsRotation(d) ? 180.0 / std::numbers::pi : 1.0;
+}
 
 enum class HingeAxis { flap, lag, pitch };     ///< revolute about current y, z, x
 enum class RotateAxis { pitch, cone, sweep };  ///< rigid rotation (docs/case-file.md signs)

@@ -140,11 +140,8 @@ ChainState<T> EvaluateChain(const RootChain& chain, const HubMotion& hub,
     for (size_t k = 0; k < chain.support.size(); ++k) {
       const size_t j = chain.hinge_count() + k;
       const SupportDirection d = chain.support[k];
-      const int axis = d == SupportDirection::x || d == SupportDirection::roll ? 0
-                       : d == SupportDirection::y || d == SupportDirection::pitch ? 1
-                                                                                  : 2;
-      const Vec3<T> e = Vec3<T>::Unit(axis);
-      if (d == SupportDirection::roll || d == SupportDirection::pitch) {
+      const Vec3<T> e = SupportAxis(d).cast<T>();
+      if (IsRotation(d)) {
         revolute(e, beta[j], beta_d[j], beta_dd[j]);
         f.n[j] = e;  // t: the hub centre is on the axis
       } else {

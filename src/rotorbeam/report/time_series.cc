@@ -19,20 +19,15 @@ std::vector<std::string> HingeNames(const Model& model) {
   return names;
 }
 
-bool IsRotation(SupportDirection d) {
-  return d == SupportDirection::roll || d == SupportDirection::pitch;
-}
-
 // The support's coordinates as the outputs name them: x_m ... roll_deg, and their factors.
 std::vector<std::string> SupportNames(const Model& model) {
   std::vector<std::string> names;
-  for (const SupportAxisSpec& a : model.support)
-    names.push_back(fmt::format("{}_{}", NameOf(a.direction), IsRotation(a.direction) ? "deg" : "m"));
+  for (const SupportAxisSpec& a : model.support) names.push_back(SupportCoordinateName(a.direction));
   return names;
 }
 std::vector<double> SupportFactors(const Model& model) {
   std::vector<double> f;
-  for (const SupportAxisSpec& a : model.support) f.push_back(IsRotation(a.direction) ? kDeg : 1.0);
+  for (const SupportAxisSpec& a : model.support) f.push_back(SupportCoordinateFactor(a.direction));
   return f;
 }
 

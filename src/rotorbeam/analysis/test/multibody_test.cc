@@ -11,16 +11,11 @@
 #include <string>
 
 #include "rotorbeam/analysis/blade_system.h"
+#include "support/differences.h"
 #include "support/test_cases.h"
 
 namespace rotorbeam {
 namespace {
-
-Eigen::VectorXd Wavy(int n, double amplitude, double phase) {
-  Eigen::VectorXd q(n);
-  for (int i = 0; i < n; ++i) q(i) = amplitude * std::sin(0.7 * i + phase);
-  return q;
-}
 
 struct MovingState {
   Model model;
@@ -31,8 +26,8 @@ struct MovingState {
 MovingState SomeMovingState(const Case& c = testing::ArticulatedBladeCase()) {
   MovingState s{BuildModel(c), {}, {}, {}, {}};
   const int n = s.model.free_dofs();
-  s.z = Wavy(n, 1e-3, 0.3);
-  s.zd = Wavy(n, 2e-2, 1.1);
+  s.z = testing::Wavy(n, 1e-3, 0.3);
+  s.zd = testing::Wavy(n, 2e-2, 1.1);
   s.zdd = Eigen::VectorXd::Zero(n);
   for (int j = 0; j < s.model.hinge_count(); ++j) {
     s.z(s.model.HingeIndex(j)) = 0.05 * (j + 1);
@@ -48,20 +43,12 @@ MovingState SomeMovingState(const Case& c = testing::ArticulatedBladeCase()) {
 // Central differences of R in the coordinate set `which` (0: z, 1: z', 2: z''), by default
 // with the steps of the tests below.
 Eigen::MatrixXd Differences(const MovingState& s, int which, double step = 0.0) {
-  const int n = s.model.free_dofs();
-  Eigen::MatrixXd fd(n, n);
   const double h = step > 0.0 ? step : which == 0 ? 1e-7 : which == 1 ? 1e-2 : 1.0;
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd v[2][3] = {{s.z, s.zd, s.zdd}, {s.z, s.zd, s.zdd}};
-    v[0][which](j) += h;
-    v[1][which](j) -= h;
-    const Eigen::VectorXd rp =
-        EvaluateBlade(s.model, v[0][0], v[0][1], v[0][2], s.drive, Jacobians::none).residual;
-    const Eigen::VectorXd rm =
-        EvaluateBlade(s.model, v[1][0], v[1][1], v[1][2], s.drive, Jacobians::none).residual;
-    fd.col(j) = (rp - rm) / (2 * h);
-  }
-  return fd;
+  return testing::CentralDifferences(
+      [&](const Eigen::VectorXd& z, const Eigen::VectorXd& zd, const Eigen::VectorXd& zdd) {
+        return EvaluateBlade(s.model, z, zd, zdd, s.drive, Jacobians::none).residual;
+      },
+      {s.z, s.zd, s.zdd}, which, h);
 }
 
 // A Jacobian against its central differences of step h, whole and in its hinge rows and

@@ -9,16 +9,11 @@
 #include <limits>
 
 #include "rotorbeam/analysis/rotor_system.h"
+#include "support/differences.h"
 #include "support/test_cases.h"
 
 namespace rotorbeam {
 namespace {
-
-Eigen::VectorXd Wavy(int n, double amplitude, double phase) {
-  Eigen::VectorXd q(n);
-  for (int i = 0; i < n; ++i) q(i) = amplitude * std::sin(0.7 * i + phase);
-  return q;
-}
 
 // Every direction, with masses and springs of a small rotor's support.
 std::vector<SupportAxisSpec> FullSupport() {
@@ -53,8 +48,8 @@ struct RotorState {
 RotorState SomeRotorState() {
   RotorState s{BuildModel(SupportedRotorCase()), {}, {}, {}, {}};
   const int n = RotorDofs(s.model);
-  s.Z = Wavy(n, 1e-3, 0.3);
-  s.Zd = Wavy(n, 2e-2, 1.1);
+  s.Z = testing::Wavy(n, 1e-3, 0.3);
+  s.Zd = testing::Wavy(n, 2e-2, 1.1);
   s.Zdd = Eigen::VectorXd::Zero(n);
   for (int b = 0; b < s.model.blade_count(); ++b)
     for (int j = 0; j < s.model.hinge_count(); ++j) {
@@ -74,19 +69,11 @@ RotorState SomeRotorState() {
 }
 
 Eigen::MatrixXd Differences(const RotorState& s, int which, double h) {
-  const int n = RotorDofs(s.model);
-  Eigen::MatrixXd fd(n, n);
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd v[2][3] = {{s.Z, s.Zd, s.Zdd}, {s.Z, s.Zd, s.Zdd}};
-    v[0][which](j) += h;
-    v[1][which](j) -= h;
-    const Eigen::VectorXd rp =
-        EvaluateRotor(s.model, v[0][0], v[0][1], v[0][2], s.hub, Jacobians::none).residual;
-    const Eigen::VectorXd rm =
-        EvaluateRotor(s.model, v[1][0], v[1][1], v[1][2], s.hub, Jacobians::none).residual;
-    fd.col(j) = (rp - rm) / (2 * h);
-  }
-  return fd;
+  return testing::CentralDifferences(
+      [&](const Eigen::VectorXd& Z, const Eigen::VectorXd& Zd, const Eigen::VectorXd& Zdd) {
+        return EvaluateRotor(s.model, Z, Zd, Zdd, s.hub, Jacobians::none).residual;
+      },
+      {s.Z, s.Zd, s.Zdd}, which, h);
 }
 
 // Whole, and in the support's rows and columns against their own size (the blades' elastic
@@ -128,8 +115,8 @@ TEST(RotorSystem, JacobiansMatchCentralDifferencesWithAHubSupport) {
 TEST(RotorSystem, ASupportAtRestLeavesEachBladeAsOnAFixedHub) {
   const Model model = BuildModel(SupportedRotorCase());
   const int nz = model.free_dofs();
-  const Eigen::VectorXd z = Wavy(nz, 1e-3, 0.3), zd = Wavy(nz, 2e-2, 1.1),
-                        zdd = Wavy(nz, 0.5, 2.0);
+  const Eigen::VectorXd z = testing::Wavy(nz, 1e-3, 0.3), zd = testing::Wavy(nz, 2e-2, 1.1),
+                        zdd = testing::Wavy(nz, 0.5, 2.0);
   BladeDrive drive;
   drive.omega = 40.0;
   drive.omega_dot = 15.0;
