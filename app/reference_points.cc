@@ -22,7 +22,7 @@ namespace rotorbeam {
 namespace {
 
 constexpr std::streamsize kMaxBytes = 1 << 20;
-constexpr int kMaxPoints = 100000;
+constexpr int kMaxReferencePoints = 100000;
 
 std::string Trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r");
@@ -128,8 +128,8 @@ std::string ReferencePointsCsv(const std::string& path, double omega) {
     const std::string label = col_label >= 0 ? fields[col_label] : "";
     if (label.find('"') != std::string::npos)
       throw error(line_no, "column 'label'", "no quotes in a label");
-    if (++points > kMaxPoints)
-      throw error(line_no, "", fmt::format("at most {} points", kMaxPoints));
+    if (++points > kMaxReferencePoints)
+      throw error(line_no, "", fmt::format("at most {} points", kMaxReferencePoints));
     out += fmt::format("{:.17g},{:.17g},{}\n", w, f, label);
   }
   if (header.empty()) throw error(0, "", "expected a header row and points, got none");

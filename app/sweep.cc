@@ -21,7 +21,7 @@
 namespace rotorbeam {
 namespace {
 
-constexpr long kMaxPoints = 10000;
+constexpr long kMaxSweepPoints = 10000;
 
 double Clock() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
@@ -103,9 +103,9 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
   const bool pitch = !sopt.pitch.empty();
   const std::vector<double> values =
       pitch ? ParseRange(sopt.pitch, {.name = "--pitch", .unit = "degrees", .lo = -90, .hi = 90,
-                                      .max_count = kMaxPoints})
+                                      .max_count = kMaxSweepPoints})
             : ParseRange(sopt.omega_range, {.name = "--omega-range", .unit = "rad/s", .lo = 0,
-                                            .hi = 1e6, .max_count = kMaxPoints});
+                                            .hi = 1e6, .max_count = kMaxSweepPoints});
   Case c = LoadCase(path, opt);
   RequireFixedHub(c, "sweep");
   c = BladeCase(c, 0);  // the sweep is blade 1's

@@ -9,23 +9,11 @@
 
 #include "rotorbeam/analysis/blade_system.h"
 #include "rotorbeam/analysis/equilibrium.h"
+#include "rotorbeam/analysis/mode_labels.h"
 #include "rotorbeam/analysis/mode_tracking.h"
 
 namespace rotorbeam {
 namespace {
-
-// The types of a mode with more than `share` of its energy, largest first.
-std::vector<std::pair<double, ModeType>> Content(const EnergyFractions& e, double share) {
-  std::vector<std::pair<double, ModeType>> c = {{e.flap, ModeType::flap},
-                                                {e.lag, ModeType::lag},
-                                                {e.torsion, ModeType::torsion},
-                                                {e.axial, ModeType::axial}};
-  std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<std::pair<double, ModeType>> out;
-  for (const auto& x : c)
-    if (x.first > share || out.empty()) out.push_back(x);
-  return out;
-}
 
 double Square(double x) { return x * x; }
 
@@ -51,16 +39,6 @@ Eigen::VectorXd PredictEquilibrium(const std::vector<double>& omega, size_t k,
   return start;
 }
 
-char Letter(ModeType type) {
-  switch (type) {
-    case ModeType::flap: return 'F';
-    case ModeType::lag: return 'L';
-    case ModeType::torsion: return 'T';
-    case ModeType::axial: return 'A';
-  }
-  return '?';
-}
-
 // Labels by order of frequency at the last speed (an overdamped root there, at 0 Hz, by its
 // decay rate): a branch counts in the order of every type with more than 25% of its energy
 // (so a torsion-flap mode is T1/F3), rigid or elastic.
@@ -72,17 +50,10 @@ void LabelBranches(std::vector<CampbellBranch>* branches) {
     return std::pair{b.frequency_hz.back(), std::abs(b.real_part.back())};
   };
   std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
-  std::map<ModeType, int> seen;
-  for (int i : order) {
-    CampbellBranch& br = (*branches)[i];
-    const auto c = Content(br.energy.back(), 0.25);
-    std::string label;
-    for (size_t k = 0; k < std::min<size_t>(2, c.size()); ++k) {
-      if (k) label += "/";
-      label += fmt::format("{}{}", Letter(c[k].second), ++seen[c[k].second]);
-    }
-    br.label = label;
-  }
+  std::vector<EnergyFractions> in_order;
+  for (int i : order) in_order.push_back((*branches)[i].energy.back());
+  const std::vector<std::string> labels = LabelModesByType(in_order);
+  for (size_t k = 0; k < order.size(); ++k) (*branches)[order[k]].label = labels[k];
 }
 
 }  // namespace

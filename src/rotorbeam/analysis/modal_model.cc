@@ -2,9 +2,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <Spectra/MatOp/SparseSymMatProd.h>
-#include <Spectra/MatOp/SymShiftInvert.h>
-#include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -13,7 +10,7 @@
 #include <stdexcept>
 
 #include "rotorbeam/analysis/blade_energy.h"
-#include "rotorbeam/math/symmetric_eigen.h"
+#include "rotorbeam/analysis/lowest_modes.h"
 #include "rotorbeam/mbs/input_error.h"
 #include "rotorbeam/mbs/time_functions.h"
 
@@ -45,64 +42,6 @@ Eigen::VectorXd RootVector(const Linearization& l) {
   return y;
 }
 
-struct Basis {
-  Eigen::MatrixXd Phi;
-  Eigen::VectorXd lambda;  // [1/s^2], ascending
-  std::string message;     // empty when solved
-};
-
-// The N lowest eigenpairs of K_s phi = lambda M phi, M-orthonormal. Dense where N is not
-// small against n, else sparse shift-invert (Spectra) about sigma = -1 s^-2: below every
-// eigenvalue of a stable equilibrium, and K_s - sigma M stays regular where a free hinge
-// makes K_s singular.
-Basis LowestModes(const SparseMatrix& K, const SparseMatrix& M, int N) {
-  const SparseMatrix Ks = 0.5 * (K + SparseMatrix(K.transpose()));
-  const SparseMatrix Ms = 0.5 * (M + SparseMatrix(M.transpose()));
-  const int n = static_cast<int>(K.rows());
-  Basis b;
-  if (4 * N > n) {
-    const Eigen::MatrixXd Kd = Ks, Md = Ms;
-    const SymmetricEigenpairs es = SolveSymmetricDefinite(Kd, Md);
-    if (!es.ok) {
-      b.message = "modal model: the eigen-solution of (K, M) failed";
-      return b;
-    }
-    b.Phi = es.X.leftCols(N);
-    b.lambda = es.lambda.head(N);
-  } else {
-    using Op = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
-    using BOp = Spectra::SparseSymMatProd<double>;
-    try {
-      Op op(Ks, Ms);
-      BOp bop(Ms);
-      Spectra::SymGEigsShiftSolver<Op, BOp, Spectra::GEigsMode::ShiftInvert> eigs(
-          op, bop, N, std::min(n, std::max(2 * N + 1, N + 20)), -1.0);
-      eigs.init();
-      eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
-      if (eigs.info() != Spectra::CompInfo::Successful) {
-        b.message = "modal model: the eigen-solution of (K, M) did not converge";
-        return b;
-      }
-      const Eigen::VectorXd lambda = eigs.eigenvalues();
-      const Eigen::MatrixXd Phi = eigs.eigenvectors();
-      std::vector<int> order(N);
-      std::iota(order.begin(), order.end(), 0);
-      std::sort(order.begin(), order.end(), [&](int i, int j) { return lambda(i) < lambda(j); });
-      b.Phi.resize(n, N);
-      b.lambda.resize(N);
-      for (int j = 0; j < N; ++j) {
-        b.Phi.col(j) = Phi.col(order[j]);
-        b.lambda(j) = lambda(order[j]);
-      }
-    } catch (const std::exception& e) {
-      b.message = std::string("modal model: ") + e.what();
-      return b;
-    }
-  }
-  for (int j = 0; j < N; ++j) b.Phi.col(j) /= std::sqrt(b.Phi.col(j).dot(Ms * b.Phi.col(j)));
-  return b;
-}
-
 // The blade's reduced model about its equilibrium z_eq at omega (modal_model.h, eq. 2).
 ModalBlade BuildBlade(const Model& model, int blade, const Eigen::VectorXd& z_eq, double omega,
                       int N, std::string* message) {
@@ -110,9 +49,9 @@ ModalBlade BuildBlade(const Model& model, int blade, const Eigen::VectorXd& z_eq
   const int nl = static_cast<int>(model.loads.size());
   const BladeDrive drive = SteadyDrive(model, omega, 1.0, blade);
   const Linearization full = Linearize(model, z_eq, drive);
-  const Basis basis = LowestModes(full.K, full.M, N);
+  const ModalBasis basis = LowestModes(full.K, full.M, N);
   if (!basis.message.empty()) {
-    *message = basis.message;
+    *message = "modal model: " + basis.message;
     return {};
   }
   ModalBlade mb;

@@ -236,6 +236,14 @@ std::vector<Eigen::VectorXd> FreeHingeMotions(const Model& model, const Lineariz
 
 }  // namespace
 
+std::vector<EnergyFractions> CalcEnergyFractions(const Model& model, const Eigen::VectorXd& q,
+                                                 const Eigen::MatrixXcd& shapes) {
+  const EnergySplit split(model, q);
+  std::vector<EnergyFractions> out;
+  for (Eigen::Index c = 0; c < shapes.cols(); ++c) out.push_back(split(shapes.col(c)));
+  return out;
+}
+
 ModeType TypeOf(const EnergyFractions& f) {
   const std::pair<double, ModeType> c[] = {{f.flap, ModeType::flap},
                                            {f.lag, ModeType::lag},

@@ -91,6 +91,11 @@ struct SpanBasis {
 };
 SpanBasis SpanBasisAt(const Model& model, int element);
 
+/// The energy fractions (Mode::energy) of the shapes in the columns of `shapes` (over the free
+/// DOFs, real or complex) of the blade `model` about its state q.
+std::vector<EnergyFractions> CalcEnergyFractions(const Model& model, const Eigen::VectorXd& q,
+                                                 const Eigen::MatrixXcd& shapes);
+
 /// The `count` lowest modes of blade `blade` about its equilibrium q at rotor speed omega
 /// [rad/s] that oscillate or are free motions, with the overdamped roots among them, and
 /// whether that equilibrium is stable: a real positive eigenvalue (a mode of zero frequency
