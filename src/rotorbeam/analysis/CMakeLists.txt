@@ -1,4 +1,4 @@
-add_library(rotorbeam_analysis blade_assembly.cc rotor_system.cc multiblade.cc modes.cc modal_model.cc lowest_modes.cc mode_labels.cc blade_system.cc blade_energy.cc bordered_band_lu.cc campbell.cc equilibrium.cc
+add_library(rotorbeam_analysis blade_assembly.cc rotor_system.cc multiblade.cc modes.cc modal_model.cc lowest_modes.cc floquet.cc stability.cc mode_labels.cc blade_system.cc blade_energy.cc bordered_band_lu.cc campbell.cc equilibrium.cc
   equilibrium_summary.cc simulation.cc sweep.cc mode_tracking.cc numerical_health.cc)
 target_include_directories(rotorbeam_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # LAPACK's banded LU comes from math/lapack, loaded at run time (nothing to link).

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace rotorbeam {
@@ -65,6 +66,35 @@ Eigen::VectorXcd SecondOrderEigenvalues(const Eigen::MatrixXd& M, const Eigen::M
   B.topRightCorner(n, n) = -lu.solve(M);
   B.bottomLeftCorner(n, n).setIdentity();
   return Eigen::EigenSolver<Eigen::MatrixXd>(B, false).eigenvalues().cwiseInverse();
+}
+
+Eigen::VectorXd CoordinateRates(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K) {
+  const Eigen::Index n = M.rows();
+  Eigen::VectorXd w(n);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    w(i) = K(i, i) > 0 && M(i, i) > 0 ? std::sqrt(K(i, i) / M(i, i)) : 0.0;
+    if (w(i) > 0) smallest = std::min(smallest, w(i));
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (w(i) == 0) w(i) = std::isfinite(smallest) ? smallest : 1.0;
+  return w;
+}
+
+SecondOrderModes SolveSecondOrderModes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
+                                       const Eigen::MatrixXd& K) {
+  const Eigen::Index n = M.rows();
+  const Eigen::VectorXd w = CoordinateRates(M, K);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> mass(M);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  A.topRightCorner(n, n) = w.asDiagonal();
+  A.bottomLeftCorner(n, n) = -mass.solve(K) * w.cwiseInverse().asDiagonal();
+  A.bottomRightCorner(n, n) = -mass.solve(D);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+  SecondOrderModes out;
+  out.lambda = es.eigenvalues();
+  out.shapes = w.cwiseInverse().asDiagonal() * es.eigenvectors().topRows(n);
+  return out;
 }
 
 }  // namespace rotorbeam

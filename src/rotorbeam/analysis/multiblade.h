@@ -50,4 +50,20 @@ MultibladeSystem ToMultiblade(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D
 Eigen::VectorXcd SecondOrderEigenvalues(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
                                         const Eigen::MatrixXd& K);
 
+/// The rates w_i = sqrt(K_ii / M_ii) of the coordinates [1/s] (where K_ii <= 0, as a free
+/// hinge's at rest, the smallest of the others): the scaling y = (W x, x') of the first-order
+/// state that balances it, y' = [0 W; -M^-1 K W^-1  -M^-1 D] y, every entry of the size of
+/// the frequencies (the unscaled form has the squares of the highest), so that the
+/// eigen-solution's round-off is eps max|lambda| for every eigenvalue.
+Eigen::VectorXd CoordinateRates(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K);
+
+/// The eigenvalues of M x'' + D x' + K x = 0 and the coordinates' part x of each eigenvector
+/// (dense; M invertible), from the balanced first-order form (CoordinateRates).
+struct SecondOrderModes {
+  Eigen::VectorXcd lambda;
+  Eigen::MatrixXcd shapes;  ///< column k: x of lambda_k
+};
+SecondOrderModes SolveSecondOrderModes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
+                                       const Eigen::MatrixXd& K);
+
 }  // namespace rotorbeam

@@ -1,0 +1,208 @@
+#include "rotorbeam/analysis/floquet.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "rotorbeam/analysis/multiblade.h"
+
+namespace rotorbeam {
+
+Eigen::MatrixXd FourierMatrix::operator()(double psi) const {
+  Eigen::MatrixXd A = C[0];
+  for (size_t h = 1; h < C.size(); ++h)
+    A += C[h] * std::cos(static_cast<double>(h) * psi) + S[h] * std::sin(static_cast<double>(h) * psi);
+  return A;
+}
+
+FourierMatrix FourierSeries(const std::vector<Eigen::MatrixXd>& samples, int harmonics,
+                            double* beyond) {
+  const int K = static_cast<int>(samples.size());
+  FourierMatrix f;
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(samples[0].rows(), samples[0].cols());
+  f.C.assign(harmonics + 1, zero);
+  f.S.assign(harmonics + 1, zero);
+  for (int k = 0; k < K; ++k) {
+    const double psi = 2 * std::numbers::pi * k / K;
+    f.C[0] += samples[k] / K;
+    for (int h = 1; h <= harmonics; ++h) {
+      f.C[h] += (2.0 / K) * std::cos(h * psi) * samples[k];
+      f.S[h] += (2.0 / K) * std::sin(h * psi) * samples[k];
+    }
+  }
+  if (beyond) {
+    double largest = 0, rest = 0;
+    for (int k = 0; k < K; ++k) {
+      largest = std::max(largest, samples[k].norm());
+      rest = std::max(rest, (samples[k] - f(2 * std::numbers::pi * k / K)).norm());
+    }
+    *beyond = largest > 0 ? rest / largest : 0.0;
+  }
+  return f;
+}
+
+namespace {
+
+// Multipliers this close (relative) are one: a repeated multiplier split by round-off.
+constexpr double kEqualMultipliers = 1e-8;
+// Multipliers below this fraction of the largest are round-off of the monodromy matrix's
+// eigen-solution (its error is 1e-16 of the largest) to more than 1e-8 of themselves.
+constexpr double kResolvable = 1e-8;
+
+// The first-order matrix at psi in the balanced state y = (W x, x') (CoordinateRates w):
+// [0 W; -M^-1 K W^-1  -M^-1 D].
+Eigen::MatrixXd FirstOrder(const PeriodicSystem& s, const Eigen::VectorXd& w, double psi) {
+  const Eigen::MatrixXd M = s.M(psi);
+  const int n = static_cast<int>(M.rows());
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  A.topRightCorner(n, n) = w.asDiagonal();
+  A.bottomLeftCorner(n, n) = -lu.solve(s.K(psi)) * w.cwiseInverse().asDiagonal();
+  A.bottomRightCorner(n, n) = -lu.solve(s.D(psi));
+  return A;
+}
+
+}  // namespace
+
+FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
+                           const std::function<Eigen::MatrixXd(double)>& observe,
+                           const Eigen::VectorXd& weights) {
+  FloquetResult out;
+  out.steps = steps;
+  const int n = static_cast<int>(system.M.C[0].rows());
+  const double T = 2 * std::numbers::pi / system.omega, h = T / steps;
+  // Gauss points of the step and the commutator's weight (Iserles and Norsett 1999).
+  const double c1 = 0.5 - std::sqrt(3.0) / 6, c2 = 0.5 + std::sqrt(3.0) / 6;
+  const double c12 = std::sqrt(3.0) / 12;
+  const Eigen::VectorXd w = CoordinateRates(system.M.C[0], system.K.C[0]);
+  // Y_k = Phi(t_k) of the balanced state, k = 0 ... steps: the periodic parts are sampled at
+  // the steps.
+  std::vector<Eigen::MatrixXd> Y(steps + 1);
+  Y[0] = Eigen::MatrixXd::Identity(2 * n, 2 * n);
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * h;
+    const Eigen::MatrixXd A1 = FirstOrder(system, w, system.omega * (t + c1 * h));
+    const Eigen::MatrixXd A2 = FirstOrder(system, w, system.omega * (t + c2 * h));
+    const Eigen::MatrixXd Om = 0.5 * h * (A1 + A2) + c12 * h * h * (A2 * A1 - A1 * A2);
+    Y[k + 1] = Om.exp() * Y[k];
+  }
+  if (!Y[steps].allFinite()) {
+    out.message = "the monodromy matrix is not finite";
+    return out;
+  }
+  Eigen::VectorXd scale(2 * n);  // y = diag(scale) (x, x')
+  scale << w, Eigen::VectorXd::Ones(n);
+  out.monodromy = scale.cwiseInverse().asDiagonal() * Y[steps] * scale.asDiagonal();
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(Y[steps]);
+  if (es.info() != Eigen::Success) {
+    out.message = "the eigen-solution of the monodromy matrix failed";
+    return out;
+  }
+  const Eigen::VectorXcd mu = es.eigenvalues();
+  const Eigen::MatrixXcd V = es.eigenvectors();
+  // O_k = observe(psi_k) x_k(V): every solution's coordinates at step k, observed.
+  std::vector<Eigen::MatrixXcd> O(steps);
+  for (int k = 0; k < steps; ++k) {
+    const Eigen::MatrixXd W =
+        observe(system.omega * k * h) * w.cwiseInverse().asDiagonal() * Y[k].topRows(n);
+    O[k] = W.cast<std::complex<double>>() * V;
+  }
+  const int H = steps / 2 - 1;
+  const std::complex<double> i(0, 1);
+  // the observation and its rate by psi at t = 0 (central differences of a trigonometric
+  // matrix: 1e-10 relative)
+  constexpr double kDpsi = 1e-5;
+  const Eigen::MatrixXd O0 = observe(0.0);
+  const Eigen::MatrixXd O0_psi = (observe(kDpsi) - observe(-kDpsi)) / (2 * kDpsi);
+  std::vector<int> order;  // harmonics 0, 1, -1, 2, -2, ...: a tie goes to the positive one
+  order.push_back(0);
+  for (int hh = 1; hh <= H; ++hh) order.insert(order.end(), {hh, -hh});
+  Eigen::MatrixXcd twiddle(2 * H + 1, steps);  // exp(-i h psi_k), h = -H ... H
+  for (int hh = -H; hh <= H; ++hh)
+    for (int k = 0; k < steps; ++k)
+      twiddle(hh + H, k) = std::exp(-i * (2 * std::numbers::pi * hh * k / steps));
+  // Equal multipliers (identical blades that the rotor does not couple) span a space of
+  // solutions in which any basis is an eigenbasis: the basis is chosen harmonic by harmonic,
+  // each vector the one of the remaining space with the largest share of its content in one
+  // harmonic (a generalized eigenproblem of the harmonic's and the whole content's Gram
+  // matrices), so that each solution is one mode at one frequency.
+  std::vector<bool> done(2 * n, false);
+  const double largest = mu.cwiseAbs().maxCoeff();
+  for (int j = 0; j < 2 * n; ++j) {
+    if (!done[j] && std::abs(mu(j)) < kResolvable * largest) {
+      done[j] = true;
+      ++out.unresolved;
+    }
+  }
+  for (int j = 0; j < 2 * n; ++j) {
+    if (done[j]) continue;
+    std::vector<int> cluster;
+    for (int l = j; l < 2 * n; ++l)
+      if (!done[l] && std::abs(mu(l) - mu(j)) <= kEqualMultipliers * std::abs(mu(j))) {
+        cluster.push_back(l);
+        done[l] = true;
+      }
+    const int k = static_cast<int>(cluster.size());
+    const std::complex<double> lambda0 = std::log(mu(j)) / T;
+    // The harmonic's estimate g from the observed rate at t = 0: a solution that is one
+    // harmonic in the observed coordinates q has q' = (lambda0 + i g Omega) q there; the
+    // search spans g - H ... g + H, so that few steps resolve a mode far above the speed.
+    const Eigen::VectorXcd x0 = V.col(j).head(n).cwiseQuotient(w.cast<std::complex<double>>());
+    const Eigen::VectorXcd q0 = O0.cast<std::complex<double>>() * x0;
+    const Eigen::VectorXcd q0d = O0.cast<std::complex<double>>() * V.col(j).tail(n) +
+                                 system.omega * O0_psi.cast<std::complex<double>>() * x0;
+    const std::complex<double> rate = q0.dot(weights.asDiagonal() * q0d) /
+                                      q0.dot(weights.asDiagonal() * q0);
+    const double guess = (rate.imag() - lambda0.imag()) / system.omega;
+    const int g = std::isfinite(guess) ? static_cast<int>(std::lround(guess)) : 0;
+    // P_s = exp(-(lambda0 + i g Omega) t_s) x(t_s), periodic; F_d = mean_s P_s exp(-i d psi_s)
+    // holds the harmonic g + d
+    std::vector<Eigen::MatrixXcd> F(2 * H + 1, Eigen::MatrixXcd::Zero(n, k));
+    for (int st = 0; st < steps; ++st) {
+      Eigen::MatrixXcd P(n, k);
+      for (int c = 0; c < k; ++c) P.col(c) = O[st].col(cluster[c]);
+      P *= std::exp(-(lambda0 + i * (g * system.omega)) * (st * h)) / static_cast<double>(steps);
+      for (int hh = -H; hh <= H; ++hh) F[hh + H] += twiddle(hh + H, st) * P;
+    }
+    std::vector<Eigen::MatrixXcd> G(2 * H + 1);
+    Eigen::MatrixXcd G_all = Eigen::MatrixXcd::Zero(k, k);
+    for (int hh = 0; hh < 2 * H + 1; ++hh) {
+      G[hh] = F[hh].adjoint() * weights.asDiagonal() * F[hh];
+      G_all += G[hh];
+    }
+    Eigen::MatrixXcd U = Eigen::MatrixXcd::Identity(k, k);  // the space left, in the cluster
+    while (U.cols() > 0) {
+      const Eigen::MatrixXcd Gu = U.adjoint() * G_all * U;
+      double best = -1;
+      int best_h = 0;
+      Eigen::MatrixXcd best_vectors;
+      for (const int hh : order) {
+        const Eigen::MatrixXcd Gh = U.adjoint() * G[hh + H] * U;
+        const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXcd> ge(Gh, Gu);
+        if (ge.info() != Eigen::Success) continue;
+        const double share = ge.eigenvalues()(U.cols() - 1);
+        if (share > best) {
+          best = share;
+          best_h = hh;
+          best_vectors = ge.eigenvectors();
+        }
+      }
+      if (best < 0) {
+        out.message = "the harmonic content of the Floquet solutions could not be resolved";
+        return out;
+      }
+      const Eigen::VectorXcd u = U * best_vectors.col(U.cols() - 1);
+      FloquetExponent e;
+      e.harmonic = g + best_h;
+      e.lambda = lambda0 + i * (e.harmonic * system.omega);
+      e.content = F[best_h + H] * u;
+      out.exponents.push_back(std::move(e));
+      U = U * best_vectors.leftCols(U.cols() - 1);  // Gu-orthogonal to u
+    }
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace rotorbeam

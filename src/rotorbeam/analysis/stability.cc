@@ -1,0 +1,525 @@
+#include "rotorbeam/analysis/stability.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <map>
+#include <numbers>
+
+#include "rotorbeam/analysis/floquet.h"
+#include "rotorbeam/analysis/lowest_modes.h"
+#include "rotorbeam/analysis/mode_labels.h"
+#include "rotorbeam/analysis/mode_tracking.h"
+#include "rotorbeam/analysis/modes.h"
+#include "rotorbeam/analysis/multiblade.h"
+#include "rotorbeam/analysis/rotor_system.h"
+#include "rotorbeam/mbs/input_error.h"
+
+namespace rotorbeam {
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// A hub angle unrelated to the blades' spacing, where the steady state and the multiblade
+// system are checked to be those of hub angle 0 [rad].
+constexpr double kCheckAzimuth = 1.0;
+// The steady state at kCheckAzimuth equals that at 0 to this fraction of its size (Newton's
+// own settling is 1e-11).
+constexpr double kSteadyTolerance = 1e-8;
+// The multiblade matrices at kCheckAzimuth equal those at 0 to this fraction of their norm
+// (round-off is 1e-14; a periodic term left shows at its own size).
+constexpr double kTimeInvariance = 1e-8;
+// Floquet: the periodic matrices sampled at kSamples hub angles, their series to kHarmonics
+// (the blades turn the support's coupling at 1/rev and its own terms at 2/rev, eq. in
+// docs/equations.md, "Rotor stability"); content beyond kBeyond relative fails the speed.
+constexpr int kSamples = 8, kHarmonics = 3;
+constexpr double kBeyond = 1e-9;
+constexpr double kStepAngle = 0.08;
+
+const std::complex<double> kI(0, 1);
+
+Eigen::MatrixXd ReduceMatrix(const SparseMatrix& A, const Eigen::MatrixXd& P) {
+  return P.transpose() * (A * P);
+}
+
+// The reduction X -> Z, Z = P X, and the labels of blade 1's modes.
+struct Reduction {
+  Eigen::MatrixXd P;
+  std::vector<std::string> blade_labels;  // F1, L1, ... of the basis, by frequency
+  std::string message;
+};
+
+Reduction Reduce(const Model& model, const Eigen::VectorXd& Z, const RotorEvaluation& e, int m) {
+  const int N = model.blade_count(), ns = model.support_count();
+  Reduction r;
+  r.P = Eigen::MatrixXd::Zero(RotorDofs(model), N * m + ns);
+  std::vector<std::pair<const Model*, Eigen::MatrixXd>> bases;  // one per distinct blade
+  for (int b = 0; b < N; ++b) {
+    const Model& blade = model.BladeModel(b);
+    const int o = BladeOffset(model, b), nb = blade.free_dofs();
+    auto it = std::find_if(bases.begin(), bases.end(), [&](const auto& x) { return x.first == &blade; });
+    if (it == bases.end()) {
+      const SparseMatrix K = e.K.block(o, o, nb, nb), M = e.M.block(o, o, nb, nb);
+      const ModalBasis basis = LowestModes(K, M, m);
+      if (!basis.message.empty()) {
+        r.message = fmt::format("blade {}'s modes: {}", b + 1, basis.message);
+        return r;
+      }
+      bases.emplace_back(&blade, basis.Phi);
+      it = std::prev(bases.end());
+    }
+    r.P.block(o, b * m, nb, m) = it->second;
+  }
+  r.P.bottomRightCorner(ns, ns).setIdentity();
+  const Model& first = model.BladeModel(0);
+  const std::vector<EnergyFractions> fractions = CalcEnergyFractions(
+      first, Z.segment(BladeOffset(model, 0), first.free_dofs()),
+      bases.front().second.cast<std::complex<double>>());
+  r.blade_labels = LabelModesByType(fractions);
+  return r;
+}
+
+// The reduced rotor's matrices at hub angle psi.
+struct Reduced {
+  Eigen::MatrixXd M, D, K;
+};
+Reduced EvaluateReduced(const Model& model, const Eigen::VectorXd& Z, double omega, double psi,
+                        const Eigen::MatrixXd& P, RotorEvaluation* evaluation = nullptr) {
+  BladeDrive hub;
+  hub.omega = omega;
+  hub.azimuth = psi;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(Z.size());
+  RotorEvaluation e = EvaluateRotor(model, Z, zero, zero, hub, Jacobians::all);
+  Reduced r{ReduceMatrix(e.M, P), ReduceMatrix(e.D, P), ReduceMatrix(e.K, P)};
+  if (evaluation) *evaluation = std::move(e);
+  return r;
+}
+
+// Candidate labels of the rotor's modes and each one's share of a mode's content c (in the
+// multiblade coordinates Q of the reduced rotor) at the frequency omega_f [rad/s]:
+// collective and differential coordinates weigh N, cyclic ones N / 2 (the sum over the
+// blades of cos^2), the support's its mass. A cyclic pair of order o (q_oc, q_os) is split
+// into its whirl forward in the non-rotating frame, |a_c + i a_s|^2, and backward: forward
+// at omega_f > o Omega is the progressing mode (omega_R + o Omega), forward below it and
+// backward the regressing one (|omega_R - o Omega|).
+class Labeller {
+ public:
+  Labeller(const Model& model, int m, const std::vector<std::string>& blade_labels,
+           const Eigen::VectorXd& support_mass, double omega)
+      : N_(model.blade_count()), m_(m), omega_(omega), support_mass_(support_mass) {
+    const int pairs = (N_ - 1) / 2;
+    for (int j = 0; j < m; ++j) {
+      labels_.push_back(blade_labels[j] + " collective");
+      for (int o = 1; o <= pairs; ++o) {
+        const std::string order = o > 1 ? fmt::format(" {}", o) : "";
+        labels_.push_back(blade_labels[j] + " progressing" + order);
+        labels_.push_back(blade_labels[j] + " regressing" + order);
+      }
+      if (N_ % 2 == 0 && N_ > 1) labels_.push_back(blade_labels[j] + " differential");
+    }
+    for (const SupportAxisSpec& s : model.support)
+      labels_.push_back(fmt::format("support {}", NameOf(s.direction)));
+  }
+
+  int count() const { return static_cast<int>(labels_.size()); }
+  const std::string& label(int k) const { return labels_[k]; }
+
+  // The weights of Q's coordinates for the content w_i |c_i|^2 (Floquet's resolution).
+  Eigen::VectorXd Weights() const {
+    Eigen::VectorXd w(N_ * m_ + support_mass_.size());
+    for (int beta = 0; beta < N_; ++beta) {
+      const MultibladeCoordinate c = MultibladeCoordinateOf(N_, beta);
+      const double weight = c.order == 0 || 2 * c.order == N_ ? N_ : 0.5 * N_;
+      w.segment(beta * m_, m_).setConstant(weight);
+    }
+    w.tail(support_mass_.size()) = support_mass_;
+    return w;
+  }
+
+  Eigen::VectorXd Shares(const Eigen::VectorXcd& c, double omega_f) const {
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(count());
+    const int pairs = (N_ - 1) / 2;
+    int k = 0;
+    for (int j = 0; j < m_; ++j) {
+      s(k++) = N_ * std::norm(c(j));
+      for (int o = 1; o <= pairs; ++o) {
+        const std::complex<double> a_c = c((2 * o - 1) * m_ + j), a_s = c(2 * o * m_ + j);
+        const double forward = 0.25 * N_ * std::norm(a_c + kI * a_s);
+        const double backward = 0.25 * N_ * std::norm(a_c - kI * a_s);
+        const bool progressing = omega_f > o * omega_;
+        s(k++) = progressing ? forward : 0.0;
+        s(k++) = progressing ? backward : forward + backward;
+      }
+      if (N_ % 2 == 0 && N_ > 1) s(k++) = N_ * std::norm(c((N_ - 1) * m_ + j));
+    }
+    for (Eigen::Index d = 0; d < support_mass_.size(); ++d)
+      s(k++) = support_mass_(d) * std::norm(c(N_ * m_ + d));
+    const double sum = s.sum();
+    return sum > 0 ? Eigen::VectorXd(s / sum) : s;
+  }
+
+ private:
+  int N_, m_;
+  double omega_;
+  Eigen::VectorXd support_mass_;
+  std::vector<std::string> labels_;
+};
+
+// One eigenvalue in the non-rotating frame with its content in Q.
+struct Root {
+  std::complex<double> lambda;
+  Eigen::VectorXcd content;
+};
+
+// The modes from the roots with Im >= 0, labelled by the assignment that maximizes the
+// summed shares, each label once: the oscillating roots among the candidates, the real roots
+// (an overdamped coordinate has two) among the candidates marked "real" and "real 2".
+std::vector<RotorMode> LabelRoots(const std::vector<Root>& roots, const Labeller& labeller) {
+  std::vector<int> oscillating, real;
+  for (size_t k = 0; k < roots.size(); ++k) {
+    if (roots[k].lambda.imag() > 0) oscillating.push_back(static_cast<int>(k));
+    if (roots[k].lambda.imag() == 0) real.push_back(static_cast<int>(k));
+  }
+  std::vector<RotorMode> modes;
+  const int c = labeller.count();
+  if (!oscillating.empty()) {
+    Eigen::MatrixXd score(oscillating.size(), c);
+    for (size_t r = 0; r < oscillating.size(); ++r) {
+      const Root& x = roots[oscillating[r]];
+      score.row(r) = labeller.Shares(x.content, x.lambda.imag()).transpose();
+    }
+    const std::vector<int> assigned = MaximizeAssignment(score);
+    for (size_t r = 0; r < oscillating.size(); ++r)
+      modes.push_back({roots[oscillating[r]].lambda, labeller.label(assigned[r])});
+  }
+  if (!real.empty()) {
+    // the second copy of a label scores a little less: it is taken after the first
+    Eigen::MatrixXd score(real.size(), 2 * c);
+    for (size_t r = 0; r < real.size(); ++r) {
+      const Eigen::VectorXd share = labeller.Shares(roots[real[r]].content, 0.0);
+      score.row(r) << share.transpose(), (share * (1 - 1e-9)).transpose();
+    }
+    const std::vector<int> assigned = MaximizeAssignment(score);
+    // of a label's two roots, the one that decays slower is "real"
+    for (size_t r = 0; r < real.size(); ++r) {
+      int second = 0;
+      for (size_t q = 0; q < real.size(); ++q) {
+        second += q != r && assigned[q] % c == assigned[r] % c &&
+                  std::abs(roots[real[q]].lambda.real()) < std::abs(roots[real[r]].lambda.real());
+      }
+      modes.push_back({roots[real[r]].lambda,
+                       labeller.label(assigned[r] % c) + (second ? " real 2" : " real")});
+    }
+  }
+  double largest = 0;
+  for (const RotorMode& x : modes) largest = std::max(largest, std::abs(x.lambda));
+  for (RotorMode& x : modes)
+    x.unstable = x.lambda.real() > kUnstableRatio * std::abs(x.lambda) + kUnstableFloor * largest;
+  std::sort(modes.begin(), modes.end(), [](const RotorMode& a, const RotorMode& b) {
+    return std::pair{a.lambda.imag(), -a.lambda.real()} < std::pair{b.lambda.imag(), -b.lambda.real()};
+  });
+  return modes;
+}
+
+// The steady state at omega: from `start` where it converges, else from scratch; then checked
+// at another hub angle.
+std::string SolveSteadyState(const Model& model, double omega, const StabilityOptions& options,
+                             const Eigen::VectorXd* start, Eigen::VectorXd* Z) {
+  BladeDrive hub;
+  hub.omega = omega;
+  RotorStatic st;
+  if (start) st = SolveRotorStatic(model, *start, hub);
+  if (st.converged) {
+    for (int b = 0; b < model.blade_count(); ++b) {
+      const Model& blade = model.BladeModel(b);
+      if (!CheckBeamValidity(blade, st.Z.segment(BladeOffset(model, b), blade.free_dofs())).empty())
+        st.converged = false;
+    }
+  }
+  if (!st.converged) {
+    st = SolveRotorSteadyState(model, hub, options.equilibrium).rotor;
+    if (!st.converged) return "no steady state: " + st.message;
+  }
+  // The state at another hub angle: the residual there, each row over its stiffness, is the
+  // Jacobi estimate of how far that angle's static state is (an out-of-balance force over
+  // the support's spring, a blade's weight turned over its hinge's stiffness).
+  hub.azimuth = kCheckAzimuth;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(st.Z.size());
+  const RotorEvaluation e = EvaluateRotor(model, st.Z, zero, zero, hub, Jacobians::stiffness);
+  const double size = std::max(st.Z.lpNorm<Eigen::Infinity>(), model.axis_length);
+  double away = 0;
+  for (Eigen::Index i = 0; i < e.residual.size(); ++i) {
+    const double k = std::abs(e.K.coeff(i, i));
+    if (k > 0) away = std::max(away, std::abs(e.residual(i)) / k);
+  }
+  if (!(away <= kSteadyTolerance * size)) {
+    return "the rotor's static state turns with the hub (gravity in the rotor plane, or "
+           "dissimilar blades that load the hub unevenly): there is no steady state to "
+           "linearize about";
+  }
+  *Z = st.Z;
+  return {};
+}
+
+// The steady state at omega extrapolated in omega^2 (the centrifugal load's parameter) by the
+// Lagrange polynomial through the solved ones (newest last); the newest alone where two share
+// one omega^2.
+Eigen::VectorXd Extrapolate(const std::vector<std::pair<double, Eigen::VectorXd>>& solved,
+                            double omega) {
+  if (solved.empty()) return {};
+  const size_t m = solved.size();
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = i + 1; j < m; ++j)
+      if (solved[i].first == solved[j].first) return solved.back().second;
+  Eigen::VectorXd Z = Eigen::VectorXd::Zero(solved.back().second.size());
+  const double w = omega * omega;
+  for (size_t i = 0; i < m; ++i) {
+    double c = 1;
+    const double wi = solved[i].first * solved[i].first;
+    for (size_t j = 0; j < m; ++j)
+      if (j != i) c *= (w - solved[j].first * solved[j].first) / (wi - solved[j].first * solved[j].first);
+    Z += c * solved[i].second;
+  }
+  return Z;
+}
+
+}  // namespace
+
+double RotorMode::frequency_hz() const { return lambda.imag() / (2 * std::numbers::pi); }
+
+double RotorMode::damping_ratio() const {
+  const double a = std::abs(lambda);
+  return a > 0 ? -lambda.real() / a : 0.0;
+}
+
+bool StabilityResult::any_failed() const {
+  return std::any_of(failure.begin(), failure.end(), [](const std::string& f) { return !f.empty(); });
+}
+
+std::string MultibladeInapplicable(const Model& model) {
+  if (model.blade_count() < 3) {
+    return fmt::format("multiblade coordinates need three blades or more; the rotor has {} "
+                       "(--method floquet applies)",
+                       model.blade_count());
+  }
+  if (!model.identical_blades()) {
+    return "multiblade coordinates need identical blades; rotor.blade_changes makes them "
+           "dissimilar (--method floquet applies)";
+  }
+  return {};
+}
+
+StabilityMethod ResolveMethod(const Model& model, StabilityMethod requested) {
+  if (requested != StabilityMethod::automatic) return requested;
+  return MultibladeInapplicable(model).empty() ? StabilityMethod::mbc : StabilityMethod::floquet;
+}
+
+void CheckStabilityRequest(const Case& c, const Model& model, const StabilityOptions& options) {
+  if (options.method == StabilityMethod::mbc) {
+    const std::string why = MultibladeInapplicable(model);
+    if (!why.empty()) throw InputError("command line", "--method", why);
+  }
+  int fewest = model.free_dofs();
+  for (int b = 0; b < model.blade_count(); ++b)
+    fewest = std::min(fewest, model.BladeModel(b).free_dofs());
+  if (options.modes < 1 || options.modes > fewest) {
+    throw InputError("command line", "--modes",
+                     fmt::format("modes per blade from 1 to {} (a blade's generalized "
+                                 "coordinates), got {}",
+                                 fewest, options.modes));
+  }
+  if (c.rotor.gravity.head<2>().norm() > 0) {
+    throw InputError(c.source, "rotor.gravity",
+                     "stability linearizes about a steady state; gravity with a component in "
+                     "the rotor plane turns with the blades and leaves the rotor none (gravity "
+                     "along the shaft, [0, 0, -9.81], or none)");
+  }
+}
+
+StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMethod method,
+                                  const StabilityOptions& options, const Eigen::VectorXd* start) {
+  StabilityAtSpeed out;
+  out.omega = omega;
+  out.failure = SolveSteadyState(model, omega, options, start, &out.Z);
+  if (!out.failure.empty()) return out;
+  const int N = model.blade_count(), m = options.modes, ns = model.support_count();
+  RotorEvaluation e0;
+  Reduction red;
+  {
+    BladeDrive hub;
+    hub.omega = omega;
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(out.Z.size());
+    e0 = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::all);
+    red = Reduce(model, out.Z, e0, m);
+  }
+  if (!red.message.empty()) {
+    out.failure = red.message;
+    return out;
+  }
+  const Reduced r0{ReduceMatrix(e0.M, red.P), ReduceMatrix(e0.D, red.P), ReduceMatrix(e0.K, red.P)};
+  const Eigen::VectorXd support_mass = r0.M.diagonal().tail(ns);
+  const Labeller labeller(model, m, red.blade_labels, support_mass, omega);
+  std::vector<Root> roots;
+  if (method == StabilityMethod::mbc || omega == 0) {
+    // Multiblade coordinates; at rest nothing turns and the system is time invariant as it is.
+    const MultibladeSystem q = ToMultiblade(r0.M, r0.D, r0.K, N, m, ns, 0.0, omega);
+    if (method == StabilityMethod::mbc && omega != 0) {
+      const Reduced r1 = EvaluateReduced(model, out.Z, omega, kCheckAzimuth, red.P);
+      const MultibladeSystem q1 = ToMultiblade(r1.M, r1.D, r1.K, N, m, ns, kCheckAzimuth, omega);
+      const double change = std::max({(q1.M - q.M).norm() / q.M.norm(),
+                                      (q1.D - q.D).norm() / std::max(q.D.norm(), 1e-300),
+                                      (q1.K - q.K).norm() / q.K.norm()});
+      if (change > kTimeInvariance) {
+        out.failure = fmt::format(
+            "the rotor in multiblade coordinates is not time invariant (its matrices change by "
+            "{:.1e} of their size over the hub angle); --method floquet applies", change);
+        return out;
+      }
+    }
+    const SecondOrderModes s = SolveSecondOrderModes(q.M, q.D, q.K);
+    for (Eigen::Index k = 0; k < s.lambda.size(); ++k) roots.push_back({s.lambda(k), s.shapes.col(k)});
+  } else {
+    std::vector<Eigen::MatrixXd> Ms, Ds, Ks;
+    for (int k = 0; k < kSamples; ++k) {
+      const Reduced rk = k == 0 ? r0
+                                : EvaluateReduced(model, out.Z, omega,
+                                                  2 * std::numbers::pi * k / kSamples, red.P);
+      Ms.push_back(rk.M);
+      Ds.push_back(rk.D);
+      Ks.push_back(rk.K);
+    }
+    PeriodicSystem sys;
+    sys.omega = omega;
+    double beyond_m = 0, beyond_d = 0, beyond_k = 0;
+    sys.M = FourierSeries(Ms, kHarmonics, &beyond_m);
+    sys.D = FourierSeries(Ds, kHarmonics, &beyond_d);
+    sys.K = FourierSeries(Ks, kHarmonics, &beyond_k);
+    const double beyond = std::max({beyond_m, beyond_d, beyond_k});
+    if (beyond > kBeyond) {
+      out.failure = fmt::format("the rotor's periodic coefficients have harmonics above {}/rev "
+                                "({:.1e} of their size), which the Floquet analysis does not "
+                                "represent",
+                                kHarmonics, beyond);
+      return out;
+    }
+    // Steps: the periodic coefficients couple the blades through the support, and Magnus'
+    // error is that of the coupled motion: h w_s <= kStepAngle for the support's fastest
+    // direction w_s (on the whole rotor's mass), 5e-7 of the roots measured.
+    double w_s = omega;
+    for (int d = 0; d < ns; ++d) {
+      const int i = N * m + d;
+      if (r0.K(i, i) > 0) w_s = std::max(w_s, std::sqrt(r0.K(i, i) / r0.M(i, i)));
+    }
+    const double revolution = 2 * std::numbers::pi / omega;
+    out.floquet_steps = std::max(options.floquet_steps,
+                                 8 * static_cast<int>(std::ceil(revolution * w_s / (8 * kStepAngle))));
+    const FloquetResult f = SolveFloquet(
+        sys, out.floquet_steps,
+        [&](double psi) -> Eigen::MatrixXd {
+          return MakeMultibladeTransform(N, m, ns, psi).T.inverse();
+        },
+        labeller.Weights());
+    if (!f.ok) {
+      out.failure = "Floquet analysis: " + f.message;
+      return out;
+    }
+    for (const FloquetExponent& x : f.exponents) roots.push_back({x.lambda, x.content});
+    out.unresolved = f.unresolved;
+  }
+  out.modes = LabelRoots(roots, labeller);
+  return out;
+}
+
+StabilityResult SolveStability(const Model& model, const std::vector<double>& omega,
+                               const StabilityOptions& options,
+                               const std::function<void(int, int)>& progress,
+                               const std::function<bool()>& keep_going) {
+  StabilityResult res;
+  res.method = ResolveMethod(model, options.method);
+  res.modes = options.modes;
+  std::vector<StabilityAtSpeed> speeds;
+  std::vector<std::pair<double, Eigen::VectorXd>> solved;  // the last three (omega, Z)
+  for (size_t k = 0; k < omega.size(); ++k) {
+    const Eigen::VectorXd start = Extrapolate(solved, omega[k]);
+    speeds.push_back(SolveStabilityAt(model, omega[k], res.method, options,
+                                      start.size() ? &start : nullptr));
+    if (speeds.back().failure.empty()) {
+      solved.emplace_back(omega[k], speeds.back().Z);
+      if (solved.size() > 3) solved.erase(solved.begin());
+    }
+    if (progress) progress(static_cast<int>(k + 1), static_cast<int>(omega.size()));
+    if (k + 1 < omega.size() && keep_going && !keep_going()) {
+      res.interrupted = true;
+      break;
+    }
+  }
+  const size_t n = speeds.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::map<std::string, size_t> index;
+  std::vector<double> growth(n, nan);  // the largest real part per speed
+  for (size_t k = 0; k < n; ++k) {
+    res.omega.push_back(speeds[k].omega);
+    res.failure.push_back(speeds[k].failure);
+    res.unresolved.push_back(speeds[k].unresolved);
+    for (const RotorMode& x : speeds[k].modes) {
+      auto [it, added] = index.try_emplace(x.label, res.branches.size());
+      if (added) {
+        StabilityBranch b;
+        b.label = x.label;
+        b.frequency_hz.assign(n, nan);
+        b.damping_ratio.assign(n, nan);
+        b.real_part.assign(n, nan);
+        res.branches.push_back(std::move(b));
+      }
+      StabilityBranch& b = res.branches[it->second];
+      b.frequency_hz[k] = x.frequency_hz();
+      b.damping_ratio[k] = x.damping_ratio();
+      b.real_part[k] = x.lambda.real();
+      growth[k] = std::isnan(growth[k]) ? x.lambda.real() : std::max(growth[k], x.lambda.real());
+    }
+  }
+  // branches by frequency at their first speed
+  auto first = [&](const StabilityBranch& b) {
+    for (double f : b.frequency_hz)
+      if (!std::isnan(f)) return f;
+    return nan;
+  };
+  std::stable_sort(res.branches.begin(), res.branches.end(),
+                   [&](const StabilityBranch& a, const StabilityBranch& b) { return first(a) < first(b); });
+  // unstable ranges: runs of speeds with an unstable mode
+  std::vector<bool>& unstable = res.unstable_at;
+  unstable.assign(n, false);
+  for (size_t k = 0; k < n; ++k)
+    for (const RotorMode& x : speeds[k].modes) unstable[k] = unstable[k] || x.unstable;
+  for (size_t k = 0; k < n;) {
+    if (!unstable[k]) {
+      ++k;
+      continue;
+    }
+    size_t e = k;
+    while (e + 1 < n && unstable[e + 1]) ++e;
+    UnstableRange u;
+    u.max_real_part = -std::numeric_limits<double>::infinity();
+    for (size_t j = k; j <= e; ++j) u.max_real_part = std::max(u.max_real_part, growth[j]);
+    // the crossing of zero between a solved stable neighbour and the range's end, of the
+    // branch with the largest real part at the range's end
+    auto crossing = [&](size_t inside, size_t outside) {
+      const StabilityBranch* top = nullptr;
+      for (const StabilityBranch& br : res.branches)
+        if (!std::isnan(br.real_part[inside]) && (!top || br.real_part[inside] > top->real_part[inside]))
+          top = &br;
+      const double a = top->real_part[outside], b = top->real_part[inside];
+      if (std::isnan(a) || a >= 0 || !(b > 0)) return res.omega[inside];
+      return res.omega[outside] + (res.omega[inside] - res.omega[outside]) * (-a) / (b - a);
+    };
+    u.from = k > 0 ? crossing(k, k - 1) : res.omega[k];
+    u.to = e + 1 < n ? crossing(e, e + 1) : res.omega[e];
+    res.unstable.push_back(u);
+    k = e + 1;
+  }
+  return res;
+}
+
+}  // namespace rotorbeam
