@@ -5,7 +5,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/cases/propeller_moment.yaml)
 
 add_executable(rotorbeam main.cc commands.cc demo.cc console.cc plotting.cc import_bmodes.cc
-  simulate.cc sweep.cc reference_points.cc value_range.cc interrupt.cc)
+  simulate.cc stability.cc sweep.cc reference_points.cc value_range.cc interrupt.cc)
 target_include_directories(rotorbeam PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(rotorbeam PRIVATE rotorbeam_report rotorbeam_reference CLI11::CLI11 fmt::fmt)
 target_compile_definitions(rotorbeam PRIVATE ROTORBEAM_VERSION="${PROJECT_VERSION}"

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "rotorbeam/analysis/stability.h"
 #include "rotorbeam/math/enum_names.h"
 #include "rotorbeam/mbs/case.h"
 #include "rotorbeam/mbs/model.h"
@@ -39,6 +40,12 @@ struct SweepOptions {
   std::string omega_range;        ///< --omega-range START:STOP:COUNT [rad/s]
   int mode_count = 0;             ///< --modes N: each point's N lowest modes (0: none)
   bool overlay_shape_functions = false;  ///< also sweep with the other S, overlaid
+};
+
+/// `stability` options (docs/cli.md, "stability").
+struct StabilityCommandOptions {
+  std::string omega_range;  ///< --omega-range START:STOP:COUNT [rad/s]
+  StabilityMethod method = StabilityMethod::automatic;  ///< --method
 };
 
 /// `simulate --from`: where the time integration starts.
@@ -95,6 +102,10 @@ int RunCampbell(const std::string& path, const AnalysisOptions& opt,
 int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt);
 int RunDemo(const AnalysisOptions& opt);
 int RunSimulate(const std::string& path, const AnalysisOptions& opt, const SimulateOptions& sopt);
+
+/// `stability`: the rotor's modes in the non-rotating frame over rotor speed (app/stability.cc).
+int RunStability(const std::string& path, const AnalysisOptions& opt,
+                 const StabilityCommandOptions& so);
 
 /// `sweep`: equilibrium (and --modes) over collective pitch or rotor speed (app/sweep.cc).
 int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOptions& sopt);

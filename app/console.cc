@@ -88,4 +88,38 @@ std::string CampbellTable(const CampbellResult& c) {
   return out;
 }
 
+std::string StabilityTable(const StabilityResult& s) {
+  std::string out = fmt::format(
+      "rotor stability ({}, {} modes per blade), the least stable mode at each speed:\n",
+      s.method == StabilityMethod::mbc ? "multiblade coordinates" : "Floquet", s.modes);
+  out += fmt::format("{:>13}  {:<24} {:>14} {:>15} {:>13}\n", "omega [rad/s]", "mode",
+                     "frequency [Hz]", "real part [1/s]", "damping ratio");
+  for (size_t k = 0; k < s.omega.size(); ++k) {
+    if (!s.failure[k].empty()) {
+      out += fmt::format("{:13.4f}  failed: {}\n", s.omega[k], s.failure[k]);
+      continue;
+    }
+    const StabilityBranch* least = nullptr;
+    for (const StabilityBranch& b : s.branches)
+      if (!std::isnan(b.real_part[k]) && (!least || b.real_part[k] > least->real_part[k])) least = &b;
+    if (!least) continue;
+    out += fmt::format("{:13.4f}  {:<24} {:14.5f} {:15.6g} {:13.6f}{}\n", s.omega[k], least->label,
+                       least->frequency_hz[k], least->real_part[k], least->damping_ratio[k],
+                       s.unstable_at[k] ? "  UNSTABLE" : "");
+  }
+  int unresolved = 0;
+  for (int u : s.unresolved) unresolved = std::max(unresolved, u);
+  if (unresolved > 0) {
+    out += fmt::format("(up to {} roots per speed decay by more than 1e8 in a revolution, beyond "
+                       "what Floquet theory resolves: left out, stable)\n",
+                       unresolved);
+  }
+  if (s.unstable.empty()) out += "stable at every speed solved\n";
+  for (const UnstableRange& u : s.unstable) {
+    out += fmt::format("unstable from {:g} to {:g} rad/s, the largest real part {:.6g} 1/s\n",
+                       u.from, u.to, u.max_real_part);
+  }
+  return out;
+}
+
 }  // namespace rotorbeam

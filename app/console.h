@@ -6,6 +6,7 @@
 #include "rotorbeam/analysis/campbell.h"
 #include "rotorbeam/analysis/equilibrium_summary.h"
 #include "rotorbeam/analysis/modes.h"
+#include "rotorbeam/analysis/stability.h"
 
 namespace rotorbeam {
 
@@ -16,5 +17,9 @@ std::string FormatModes(const ModesResult& modes, double omega, int blades);
 
 /// Frequencies [Hz] of each branch (columns) over speed (rows).
 std::string CampbellTable(const CampbellResult& c);
+
+/// Per speed the least stable mode (largest real part): its label, frequency, real part and
+/// damping ratio; then the unstable ranges.
+std::string StabilityTable(const StabilityResult& s);
 
 }  // namespace rotorbeam

@@ -142,6 +142,26 @@ int main(int argc, char** argv) {
   sweep->add_flag("--overlay-shape-functions", swopt.overlay_shape_functions,
                   "also sweep with the other --shape-functions choice and overlay it");
 
+  rotorbeam::StabilityCommandOptions stopt;
+  CLI::App* stability = app.add_subcommand(
+      "stability", "the whole rotor's modes in the non-rotating frame (blades, hub support, "
+                   "force elements) over --omega-range; unstable ranges, table + picture");
+  stability->add_option("CASE", path, "case file (YAML)")->type_name("FILE")->required();
+  AddAnalysisOptions(stability, &opt);
+  stability->add_option("--omega-range", stopt.omega_range,
+                        "rotor speeds [rad/s] from START to STOP (increasing), COUNT of them "
+                        "(default 0:omega:11, omega the case's rotor.omega or --omega)")
+      ->type_name("START:STOP:COUNT");
+  AddChoiceOption<rotorbeam::StabilityMethod>(
+      stability, "--method", &stopt.method,
+      "multiblade coordinates (mbc: three or more identical blades), Floquet theory (floquet: "
+      "any rotor), or the first that applies (default: auto)");
+  stability->add_option("--modes", opt.mode_count,
+                        fmt::format("modes per blade of the reduced rotor, 1 to 500 (default {})",
+                                    opt.mode_count))
+      ->type_name("N")
+      ->check(Within(1, 500));
+
   std::string bmi_path, bmodes_output;
   rotorbeam::SimulateOptions sopt;
   CLI::App* simulate = app.add_subcommand(
@@ -213,6 +233,7 @@ int main(int argc, char** argv) {
     if (*modes) return rotorbeam::RunModes(path, opt);
     if (*campbell) return rotorbeam::RunCampbell(path, opt, copt);
     if (*sweep) return rotorbeam::RunSweep(path, opt, swopt);
+    if (*stability) return rotorbeam::RunStability(path, opt, stopt);
     if (*simulate) {
       if (sopt.t_end / sopt.dt > 1e8) {
         throw rotorbeam::InputError("command line", "--t-end / --dt",

@@ -323,6 +323,70 @@ for cmd in "modes" "campbell --omega-range 0:20:3" "sweep --omega-range 0:20:3" 
   fi
 done
 
+# 8d. stability: the rotor's modes in the non-rotating frame over speed. The example's four
+# identical blades take multiblade coordinates (auto) and are stable; with blade 4's lag damper
+# inoperative Floquet theory applies and the rotor is unstable near the crossings. The table,
+# the JSON of docs/results.md, the CSV and the pictures.
+if expect_exit 0 "stability --out" "$exe" stability "$src/cases/ground_resonance.yaml" \
+    --omega-range 10:30:5 --modes 4 --out "$work/st" --json "$work/st.json"; then
+  grep -q "stable at every speed solved" "$work/out" || fail "stability: the table's verdict"
+  python3 - "$work/st.json" <<'PY' || fail "stability: JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["method"] == "mbc" and j["modes_per_blade"] == 4 and j["omega"] == [10, 15, 20, 25, 30], j["omega"]
+assert j["unstable"] == [] and j["stable"] == [True] * 5 and j["failed"] == [], j["unstable"]
+labels = {m["label"] for m in j["modes"]}
+assert {"L1 regressing", "L1 progressing", "support x", "support y"} <= labels, labels
+for m in j["modes"]:
+    assert set(m) == {"label", "frequency_hz", "damping_ratio", "real_part"} and len(m["real_part"]) == 5, m
+assert j["completed"] and "provenance" in j and j["warnings"] == []
+PY
+  head -1 "$work/st/stability.csv" | grep -qx 'omega_rad_s,label,frequency_hz,damping_ratio,real_part_1_s' ||
+    fail "stability: CSV header"
+  grep -q 'id="frequency-support x"' "$work/st/stability.svg" && [ -s "$work/st/stability.png" ] ||
+    fail "stability: picture"
+fi
+sed -e 's/^  # blade_changes:/  blade_changes:/' -e 's/^  #   - { blade: 4/    - { blade: 4/' \
+    "$src/cases/ground_resonance.yaml" >"$work/gr_off.yaml"
+if expect_exit 0 "stability, one damper off" "$exe" stability "$work/gr_off.yaml" \
+    --omega-range 20:30:3 --modes 2 --json "$work/st_off.json" --quiet; then
+  python3 -c "
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j['method'] == 'floquet' and len(j['unstable']) == 1 and j['unstable'][0]['max_real_part'] > 0.1, j['unstable']
+" "$work/st_off.json" || fail "stability, one damper off: JSON"
+fi
+# Bad requests: exit 2 naming the option or key; a speed without a steady state fails alone
+# (exit 1, the others kept in the JSON).
+for args in "--method mbc:--method" "--omega-range 30:10:5:--omega-range" \
+            "--omega-range 10:10:3:--omega-range" "--modes 300:--modes"; do
+  option=${args##*:}
+  # shellcheck disable=SC2086
+  if expect_exit 2 "stability ${args%:*}" "$exe" stability "$work/gr_off.yaml" ${args%:*} --json "$work/bad.json"; then
+    grep -qF -- "$option" "$work/err" || fail "stability ${args%:*}: message lacks $option"
+    [ ! -e "$work/bad.json" ] || fail "stability ${args%:*}: wrote a result"
+  fi
+done
+sed -e 's/blades: 4/blades: 2/' "$src/cases/ground_resonance.yaml" >"$work/gr_two.yaml"
+if expect_exit 2 "stability --method mbc, two blades" "$exe" stability "$work/gr_two.yaml" --method mbc; then
+  grep -qF "three blades" "$work/err" || fail "stability two blades: message"
+fi
+sed -e 's/gravity: \[0, 0, -9.81\]/gravity: [9.81, 0, 0]/' "$src/cases/ground_resonance.yaml" >"$work/gr_g.yaml"
+if expect_exit 2 "stability, gravity in the rotor plane" "$exe" stability "$work/gr_g.yaml"; then
+  grep -qF "rotor.gravity" "$work/err" || fail "stability gravity: message lacks rotor.gravity"
+fi
+sed -e 's/EA: 1.0e9/EA: 1.4e7/g' "$src/cases/ground_resonance.yaml" >"$work/gr_soft.yaml"
+if expect_exit 1 "stability, a speed beyond small strains" "$exe" stability "$work/gr_soft.yaml" \
+    --omega-range 5:25:3 --modes 2 --json "$work/st_soft.json" --quiet; then
+  grep -q "stability at omega = 25 rad/s failed" "$work/err" || fail "stability soft: the failed speed said"
+  python3 -c "
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert [f['omega'] for f in j['failed']] == [25] and j['stable'][2] is None and j['stable'][0] is True, j['failed']
+assert all(m['frequency_hz'][2] is None for m in j['modes'])
+" "$work/st_soft.json" || fail "stability soft: JSON"
+fi
+
 expect_exit 0 "check" "$exe" check "$src/cases/propeller_moment.yaml"
 expect_exit 0 "demo" "$exe" demo --quiet
 

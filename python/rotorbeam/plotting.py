@@ -11,6 +11,7 @@ Used by the command line (``rotorbeam campbell``, ``rotorbeam demo``) through
     plotting.deflection("out/deflection.csv", "deflection")
     plotting.plot_time_series(rotorbeam.simulate(case, 1.0, 1e-3), "time_series")
     plotting.sweep([("sweep.json", "S complemented")], "sweep")
+    plotting.stability("out/stability.json", "stability")
 
 Each input may be a result file, its JSON as a dict (``to_dict()``) or the result object.
 """
@@ -266,6 +267,77 @@ def sweep(inputs, out_stem, title=None):
     return len(panels)
 
 
+FAMILY_COLORS = {"F": "tab:blue", "L": "tab:green", "T": "tab:red", "A": "tab:purple"}
+FORM_STYLES = {"collective": "-", "progressing": "--", "regressing": "-.", "differential": ":"}
+
+
+def stability(source, out_stem, title=None, max_frequency=None):
+    """The rotor's modes from `rotorbeam stability` over rotor speed: the frequency in the
+    non-rotating frame [Hz] (top) and the real part [1/s] (bottom), the unstable ranges shaded.
+
+    source: a `stability` JSON file, its dict or a rotorbeam.Stability. Drawn: the support's
+    modes, every mode unstable somewhere, and the others below max_frequency [Hz] (default:
+    three times the highest speed in rev/s, where ground and air resonance happen). Colours
+    by the blade mode's type (the label's letter; the support's black), line styles by the
+    multiblade form. SVG ids: ``frequency-<label>``, ``real-<label>``, ``unstable-<k>``.
+    Writes out_stem.png and out_stem.svg; returns the number of modes drawn.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = _load(source)
+    omega = data["omega"]
+    if max_frequency is None:
+        max_frequency = 3 * max(omega) / (2 * math.pi)
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 8), sharex=True)
+    drawn = 0
+    for mode in data["modes"]:
+        label = mode["label"]
+        freq = [f if f is not None else float("nan") for f in mode["frequency_hz"]]
+        real = [r if r is not None else float("nan") for r in mode["real_part"]]
+        support = label.startswith("support")
+        # growing beyond round-off (the analysis' own test: a damping ratio below -1e-6)
+        unstable = any(d is not None and d < -1e-6 for d in mode["damping_ratio"])
+        present = [f for f in freq if f == f]
+        if not present:
+            continue
+        if not (support or unstable or max(present) <= max_frequency):
+            continue
+        if support:
+            color, style = "black", "-"
+        else:
+            color = FAMILY_COLORS.get(label[:1], "tab:gray")
+            form = label.split()[1] if len(label.split()) > 1 else "collective"
+            style = FORM_STYLES.get(form, "-")
+        width = 2.0 if support or "regressing" in label else 1.2
+        (line,) = top.plot(omega, freq, style, color=color, lw=width, label=label)
+        line.set_gid(f"frequency-{label}")
+        (line,) = bottom.plot(omega, real, style, color=color, lw=width, label=label)
+        line.set_gid(f"real-{label}")
+        drawn += 1
+    for k, u in enumerate(data.get("unstable", [])):
+        for ax in (top, bottom):
+            patch = ax.axvspan(u["from"], u["to"], color="tab:red", alpha=0.15, lw=0)
+            patch.set_gid(f"unstable-{k}")
+    top.set_ylim(0, max_frequency)
+    top.set_ylabel("frequency, non-rotating frame [Hz]")
+    bottom.set_ylabel("real part [1/s] (> 0: unstable)")
+    bottom.axhline(0.0, color="black", lw=0.8)
+    bottom.set_xlabel("rotor speed Omega [rad/s]")
+    for ax in (top, bottom):
+        ax.grid(True, alpha=0.3)
+    top.legend(fontsize=7, loc="upper left", ncol=2)
+    method = {"mbc": "multiblade coordinates", "floquet": "Floquet"}.get(data.get("method"), "")
+    top.set_title((title + ": " if title else "") + f"rotor stability ({method})"
+                  + ("; unstable ranges shaded" if data.get("unstable") else ""))
+    fig.tight_layout()
+    _save(fig, out_stem, 110)
+    plt.close(fig)
+    return drawn
+
+
 def modeshapes(csv_path, out_stem, title=None):
     """Mode shapes from `rotorbeam modes --out` (mode_shapes.csv, or a rotorbeam.Modes):
     the flap, lag and axial translation and the torsion rotation along the span, the hinges'
@@ -448,6 +520,11 @@ def main(argv=None):
     d.add_argument("--input", required=True, help="deflection.csv")
     d.add_argument("--out", required=True, help="output file stem (.png and .svg)")
     d.add_argument("--title")
+    s = sub.add_parser("stability", help="rotor modes and unstable ranges from stability JSON")
+    s.add_argument("--input", required=True, help="stability JSON file")
+    s.add_argument("--out", required=True, help="output file stem (.png and .svg)")
+    s.add_argument("--max-frequency", type=float, help="[Hz] highest mode drawn")
+    s.add_argument("--title")
     t = sub.add_parser("timeseries", help="time series from simulate JSON")
     t.add_argument("--input", required=True, help="simulate JSON file")
     t.add_argument("--out", required=True, help="output file stem (.png and .svg)")
@@ -456,6 +533,9 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if args.what == "timeseries":
         plot_time_series(args.input, args.out, blade=args.blade, title=args.title)
+        return 0
+    if args.what == "stability":
+        stability(args.input, args.out, title=args.title, max_frequency=args.max_frequency)
         return 0
     if args.what == "modeshapes":
         modeshapes(args.input, args.out, title=args.title)

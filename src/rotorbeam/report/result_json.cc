@@ -14,7 +14,45 @@ nlohmann::json Fractions(const EnergyFractions& e) {
   return {{"flap", e.flap}, {"lag", e.lag}, {"torsion", e.torsion}, {"axial", e.axial}};
 }
 
+// Values per speed, NaN as null.
+nlohmann::json OrNull(const std::vector<double>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double x : v) out.push_back(std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x));
+  return out;
+}
+
 }  // namespace
+
+nlohmann::json ToJson(const StabilityResult& s) {
+  nlohmann::json modes = nlohmann::json::array(), unstable = nlohmann::json::array(),
+                 failed = nlohmann::json::array(), stable = nlohmann::json::array();
+  for (const StabilityBranch& b : s.branches) {
+    modes.push_back({{"label", b.label},
+                     {"frequency_hz", OrNull(b.frequency_hz)},
+                     {"damping_ratio", OrNull(b.damping_ratio)},
+                     {"real_part", OrNull(b.real_part)}});
+  }
+  for (const UnstableRange& u : s.unstable)
+    unstable.push_back({{"from", u.from}, {"to", u.to}, {"max_real_part", u.max_real_part}});
+  for (size_t k = 0; k < s.omega.size(); ++k) {
+    if (!s.failure[k].empty()) {
+      failed.push_back({{"omega", s.omega[k]}, {"message", s.failure[k]}});
+      stable.push_back(nullptr);
+      continue;
+    }
+    stable.push_back(!s.unstable_at[k]);
+  }
+  return {{"omega", s.omega},
+          {"method", NameOf(s.method)},
+          {"modes_per_blade", s.modes},
+          {"modes", modes},
+          {"unstable", unstable},
+          {"stable", stable},
+          {"failed", failed},
+          {"unresolved", s.unresolved},
+          {"completed", !s.interrupted},
+          {"interrupted", s.interrupted}};
+}
 
 nlohmann::json ToJson(const EquilibriumSummary& s) {
   nlohmann::json hinges = nlohmann::json::object();

@@ -28,6 +28,17 @@ std::string CampbellCsv(const CampbellResult& c) {
   return out;
 }
 
+std::string StabilityCsv(const StabilityResult& s) {
+  std::string out = "omega_rad_s,label,frequency_hz,damping_ratio,real_part_1_s\n";
+  for (size_t k = 0; k < s.omega.size(); ++k)
+    for (const StabilityBranch& b : s.branches) {
+      if (std::isnan(b.frequency_hz[k])) continue;
+      out += fmt::format("{:.10g},{},{:.10g},{:.6g},{:.10g}\n", s.omega[k], b.label,
+                         b.frequency_hz[k], b.damping_ratio[k], b.real_part[k]);
+    }
+  return out;
+}
+
 std::string ModeShapesCsv(const Model& model, const ModesResult& modes) {
   std::string out =
       "mode,blade,multiplicity,frequency_hz,damping_ratio,type,rigid,generalized_mass,s_m,"

@@ -5,6 +5,7 @@
 
 #include "rotorbeam/analysis/campbell.h"
 #include "rotorbeam/analysis/modes.h"
+#include "rotorbeam/analysis/stability.h"
 #include "rotorbeam/mbs/model.h"
 
 namespace rotorbeam {
@@ -12,6 +13,11 @@ namespace rotorbeam {
 /// One row per speed: omega [rad/s], then per branch its frequency [Hz], per rev and
 /// damping ratio.
 std::string CampbellCsv(const CampbellResult& c);
+
+/// `stability --out` (stability.csv): one row per speed and mode, omega [rad/s], the mode's
+/// label, frequency in the non-rotating frame [Hz], damping ratio and real part [1/s]; a
+/// failed speed has no rows.
+std::string StabilityCsv(const StabilityResult& s);
 
 /// Mode shapes at the nodes (`modes --out`, mode_shapes.csv): per mode and node, the arc
 /// length and the real part of the node's motion in the hub-fixed directions along the axis,
