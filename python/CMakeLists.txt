@@ -26,7 +26,7 @@ set_target_properties(rotorbeam_math rotorbeam_section rotorbeam_beam rotorbeam_
 pybind11_add_module(rotorbeam_python_core MODULE NO_EXTRAS
   bindings/module.cc bindings/case_bindings.cc bindings/equilibrium_bindings.cc
   bindings/modes_bindings.cc bindings/campbell_bindings.cc bindings/simulation_bindings.cc
-  bindings/sweep_bindings.cc
+  bindings/sweep_bindings.cc bindings/stability_bindings.cc
   bindings/errors.cc bindings/json_to_python.cc)
 target_link_libraries(rotorbeam_python_core PRIVATE rotorbeam_report)
 rotorbeam_warnings(rotorbeam_python_core)

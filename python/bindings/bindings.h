@@ -48,6 +48,7 @@ void RegisterModes(py::module_& m);        // Mode, Modes, modes()
 void RegisterCampbell(py::module_& m);     // CampbellBranch, Campbell, campbell()
 void RegisterSimulation(py::module_& m);   // Simulation, simulate()
 void RegisterSweep(py::module_& m);        // Sweep, sweep()
+void RegisterStability(py::module_& m);    // StabilityBranch, Stability, stability()
 
 
 }  // namespace rotorbeam::python

@@ -13,4 +13,5 @@ PYBIND11_MODULE(_core, m) {
   rotorbeam::python::RegisterCampbell(m);
   rotorbeam::python::RegisterSimulation(m);
   rotorbeam::python::RegisterSweep(m);
+  rotorbeam::python::RegisterStability(m);
 }

@@ -18,6 +18,7 @@ Analyses (each takes a Case; options as the CLI's)
     linearize(case, omega=None, ...)           M, D, K as NumPy arrays
     simulate(case, t_end, dt, from_state="equilibrium", rho_inf=0.9, substeps=1)
     sweep(case, pitch=[...] | omega_range=(start, stop, count) | speeds=[...], modes=0)
+    stability(case, omega_range=(start, stop, count), method="auto", modes=10)
 
 Every result has NumPy arrays (frequencies, complex mode shapes, time series) and
 ``to_dict()``, which is exactly what ``rotorbeam COMMAND --json`` writes.
@@ -28,7 +29,7 @@ Errors
                                 argument), e.line, e.column
     SolverError (a RuntimeError) a failed computation (no converged equilibrium, ...)
 
-Pictures: rotorbeam.plotting (campbell, modeshapes, plot_time_series; matplotlib).
+Pictures: rotorbeam.plotting (campbell, modeshapes, plot_time_series, stability; matplotlib).
 
 Example::
 
@@ -55,6 +56,8 @@ try:
         Modes,
         Simulation,
         SolverError,
+        Stability,
+        StabilityBranch,
         Sweep,
         build_model,
         campbell,
@@ -64,12 +67,13 @@ try:
         load_case,
         modes,
         simulate,
+        stability,
         sweep,
     )
     from . import _core
 
     for _name in ["Campbell", "CampbellBranch", "Case", "Equilibrium", "Linearization", "Mode",
-                  "Model", "Modes", "Simulation", "Sweep"]:
+                  "Model", "Modes", "Simulation", "Stability", "StabilityBranch", "Sweep"]:
         getattr(_core, _name).__module__ = __name__  # help() and repr say rotorbeam.X
 except ImportError as _error:  # the source tree without a build: plotting works alone
     _core = None
@@ -77,9 +81,9 @@ except ImportError as _error:  # the source tree without a build: plotting works
 
 __all__ = [
     "Campbell", "CampbellBranch", "Case", "Equilibrium", "InputError", "Linearization", "Mode",
-    "Model", "Modes", "Simulation", "SolverError", "Sweep", "build_model", "campbell",
-    "case_from_dict", "equilibrium", "import_bmodes", "linearize", "load_case", "modes",
-    "simulate", "sweep",
+    "Model", "Modes", "Simulation", "SolverError", "Stability", "StabilityBranch", "Sweep",
+    "build_model", "campbell", "case_from_dict", "equilibrium", "import_bmodes", "linearize",
+    "load_case", "modes", "simulate", "stability", "sweep",
 ]
 
 

@@ -17,6 +17,7 @@ PROPELLER = CASES / "propeller_moment.yaml"
 TWISTED = CASES / "twisted_blade.yaml"
 PITCH_LINK = CASES / "pitch_link.yaml"
 HUB_SUPPORT = CASES / "hub_support.yaml"
+GROUND_RESONANCE = CASES / "ground_resonance.yaml"
 UH60A = CASES / "uh60a.yaml"
 
 REL_TOL = 1e-9  # the CLI and the bindings run the same code: agreement to round-off
