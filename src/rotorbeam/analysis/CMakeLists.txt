@@ -12,7 +12,7 @@ endif()
 
 rotorbeam_test(analysis_test SOURCES test/blade_system_test.cc test/multibody_test.cc
                test/modal_model_test.cc test/bordered_band_lu_test.cc test/rotor_system_test.cc
-               test/multiblade_test.cc
+               test/multiblade_test.cc test/floquet_test.cc
                LIBS rotorbeam_analysis)
 
 # Numerical health checks; they read the example cases, so they link the case reader.
