@@ -19,6 +19,7 @@
 #include "rotorbeam/analysis/modal_model.h"
 #include "rotorbeam/analysis/modes.h"
 #include "rotorbeam/analysis/simulation.h"
+#include "rotorbeam/analysis/stability.h"
 #include "rotorbeam/mbs/model.h"
 #include "support/test_cases.h"
 
@@ -330,6 +331,69 @@ BENCHMARK(BM_SimulateCoupledStep)
 BENCHMARK(BM_BuildModalModel)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->ArgName("N")
     ->Unit(benchmark::kMillisecond)->Complexity();
 BENCHMARK(BM_SimulateModalStep)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->ArgName("N")
+    ->Unit(benchmark::kMillisecond);
+
+// The rotor of cases/ground_resonance.yaml (articulated blades with lag dampers on x and y
+// springs) with B blades of N elements, and blade B's damper off where `dissimilar`.
+rotorbeam::Model GroundResonanceRotor(int blades, int elements, bool dissimilar) {
+  rotorbeam::testing::UniformBeam b;
+  b.length = 7.3152;
+  b.I00 = 12.97;
+  b.I20 = 0.02;
+  b.I02 = 0.002;
+  b.EA = 1.0e9;
+  b.EI_flap = 3.0e5;
+  b.EI_lag = 6.0e6;
+  b.GJ = 1.5e5;
+  b.elements = elements;
+  rotorbeam::Case c = rotorbeam::testing::UniformBeamCase(b, 27.0);
+  c.rotor.blades = blades;
+  c.rotor.gravity = Eigen::Vector3d(0, 0, -9.81);
+  c.root = {rotorbeam::testing::Offset(0.3048), rotorbeam::testing::Hinge(rotorbeam::HingeAxis::flap),
+            rotorbeam::testing::Hinge(rotorbeam::HingeAxis::lag, 0.0, 6000.0)};
+  c.support = {{rotorbeam::SupportDirection::x, 8026.6, 1.2405e6, 51078.7},
+               {rotorbeam::SupportDirection::y, 3283.6, 1.2405e6, 25539.4}};
+  if (dissimilar) {
+    rotorbeam::Case off = c;
+    off.root[2].damping = 0.0;
+    c.blade_changes = {{blades - 1, {{"root[2].damping", "0.0"}}}};
+    c.changed_blades = {off};
+  }
+  return rotorbeam::BuildModel(c);
+}
+
+// `rotorbeam stability` of that rotor over 10 speeds from 10 to 30 rad/s, M modes per blade:
+// multiblade coordinates (F 0, identical blades) or Floquet theory (F 1, blade B's damper
+// off). Time per iteration / 10 is the cost of a speed; items/s the speeds per second.
+void BM_Stability(benchmark::State& state) {
+  const bool floquet = state.range(0) == 1;
+  const rotorbeam::Model model = GroundResonanceRotor(static_cast<int>(state.range(1)),
+                                                      static_cast<int>(state.range(2)), floquet);
+  rotorbeam::StabilityOptions o;
+  o.method = floquet ? rotorbeam::StabilityMethod::floquet : rotorbeam::StabilityMethod::mbc;
+  o.modes = static_cast<int>(state.range(3));
+  std::vector<double> omega;
+  for (int k = 0; k < 10; ++k) omega.push_back(10.0 + 20.0 * k / 9);
+  for (auto _ : state) {
+    const rotorbeam::StabilityResult r = rotorbeam::SolveStability(model, omega, o);
+    if (r.any_failed()) {
+      state.SkipWithError("a speed failed");
+      break;
+    }
+    benchmark::DoNotOptimize(r.branches.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(omega.size()));
+}
+BENCHMARK(BM_Stability)
+    ->Args({0, 4, 20, 10})
+    ->Args({0, 4, 20, 5})
+    ->Args({0, 4, 40, 10})
+    ->Args({0, 8, 20, 10})
+    ->Args({1, 4, 20, 10})
+    ->Args({1, 4, 20, 5})
+    ->Args({1, 4, 40, 10})
+    ->Args({1, 3, 20, 10})
+    ->ArgNames({"F", "B", "N", "M"})
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

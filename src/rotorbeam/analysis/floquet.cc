@@ -72,9 +72,13 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
   out.steps = steps;
   const int n = static_cast<int>(system.M.C[0].rows());
   const double T = 2 * std::numbers::pi / system.omega, h = T / steps;
-  // Gauss points of the step and the commutator's weight (Iserles and Norsett 1999).
-  const double c1 = 0.5 - std::sqrt(3.0) / 6, c2 = 0.5 + std::sqrt(3.0) / 6;
-  const double c12 = std::sqrt(3.0) / 12;
+  // The three Gauss points of the step (Blanes, Casas and Ros 2000: the sixth-order Magnus
+  // integrator with three commutators).
+  const double r15 = std::sqrt(15.0);
+  const double c1 = 0.5 - r15 / 10, c3 = 0.5 + r15 / 10;
+  const auto bracket = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) -> Eigen::MatrixXd {
+    return a * b - b * a;
+  };
   const Eigen::VectorXd w = CoordinateRates(system.M.C[0], system.K.C[0]);
   // Y_k = Phi(t_k) of the balanced state, k = 0 ... steps: the periodic parts are sampled at
   // the steps.
@@ -83,8 +87,13 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
   for (int k = 0; k < steps; ++k) {
     const double t = k * h;
     const Eigen::MatrixXd A1 = FirstOrder(system, w, system.omega * (t + c1 * h));
-    const Eigen::MatrixXd A2 = FirstOrder(system, w, system.omega * (t + c2 * h));
-    const Eigen::MatrixXd Om = 0.5 * h * (A1 + A2) + c12 * h * h * (A2 * A1 - A1 * A2);
+    const Eigen::MatrixXd A2 = FirstOrder(system, w, system.omega * (t + 0.5 * h));
+    const Eigen::MatrixXd A3 = FirstOrder(system, w, system.omega * (t + c3 * h));
+    const Eigen::MatrixXd a1 = h * A2, a2 = (r15 * h / 3) * (A3 - A1),
+                          a3 = (10 * h / 3) * (A3 - 2 * A2 + A1);
+    const Eigen::MatrixXd C1 = bracket(a1, a2);
+    const Eigen::MatrixXd C2 = (-1.0 / 60) * bracket(a1, 2 * a3 + C1);
+    const Eigen::MatrixXd Om = a1 + a3 / 12 + (1.0 / 240) * bracket(-20 * a1 - a3 + C1, a2 + C2);
     Y[k + 1] = Om.exp() * Y[k];
   }
   if (!Y[steps].allFinite()) {

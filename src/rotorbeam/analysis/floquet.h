@@ -63,8 +63,9 @@ struct FloquetResult {
   int steps = 0;  ///< of the integration over one revolution
 };
 
-/// The monodromy matrix of eq. (1) by the fourth-order Magnus integrator (two Gauss points
-/// per step, the step's exponential exact for constant coefficients), over `steps` equal
+/// The monodromy matrix of eq. (1) by the sixth-order Magnus integrator (three Gauss points
+/// and three commutators per step, Blanes, Casas and Ros 2000; the step's exponential exact
+/// for constant coefficients) in the balanced state (CoordinateRates), over `steps` equal
 /// steps; the exponents' harmonics from the periodic parts p_k sampled at the steps and seen
 /// through observe(psi) (n x n), the harmonic with the largest sum_i w_i |c_h,i|^2 of the
 /// discrete Fourier coefficients c_h, searched over g - steps/2 < h < g + steps/2 about the

@@ -1,7 +1,9 @@
 #include "rotorbeam/analysis/rotor_system.h"
 
+#include <Eigen/Dense>
 #include <Eigen/SparseLU>
 #include <fmt/format.h>
+#include <memory>
 
 #include "rotorbeam/mbs/input_error.h"
 
@@ -27,6 +29,76 @@ void ScatterBlade(const Model& model, int blade, const SparseMatrix& A, Triplets
       t->emplace_back(index(static_cast<int>(it.row())), index(static_cast<int>(it.col())),
                       it.value());
 }
+
+// The rotor's stiffness K (on the unknowns: every blade coordinate and the support directions
+// `held`) solved by its structure: each blade's diagonal block K_bb factorized alone (sparse
+// LU of a banded block with its hinge border), the support's rows and columns by their Schur
+// complement S = K_ss - sum_b K_sb K_bb^-1 K_bs (dense, n_s x n_s). The blades couple only
+// through the support, so the cost is the blades' own, linear in the blades and elements.
+class RotorStiffnessLU {
+ public:
+  bool Factorize(const Model& model, const SparseMatrix& K, const std::vector<int>& held) {
+    held_ = held;
+    os_ = SupportOffset(model);
+    const int nh = static_cast<int>(held.size());
+    blades_.clear();
+    Eigen::MatrixXd S(nh, nh);
+    for (int i = 0; i < nh; ++i)
+      for (int j = 0; j < nh; ++j) S(i, j) = K.coeff(os_ + held[i], os_ + held[j]);
+    for (int b = 0; b < model.blade_count(); ++b) {
+      Blade& bl = *blades_.emplace_back(std::make_unique<Blade>());
+      bl.o = BladeOffset(model, b);
+      bl.n = model.BladeModel(b).free_dofs();
+      bl.lu.compute(SparseMatrix(K.block(bl.o, bl.o, bl.n, bl.n)));
+      if (bl.lu.info() != Eigen::Success) return false;
+      Eigen::MatrixXd K_bs(bl.n, nh);
+      bl.K_sb.resize(nh, bl.n);
+      for (int j = 0; j < nh; ++j) {
+        for (int i = 0; i < bl.n; ++i) {
+          K_bs(i, j) = K.coeff(bl.o + i, os_ + held[j]);
+          bl.K_sb(j, i) = K.coeff(os_ + held[j], bl.o + i);
+        }
+      }
+      bl.X = nh > 0 ? Eigen::MatrixXd(bl.lu.solve(K_bs)) : Eigen::MatrixXd(bl.n, 0);
+      S -= bl.K_sb * bl.X;
+    }
+    schur_.compute(S);
+    return nh == 0 || schur_.rcond() > 1e-14;
+  }
+
+  // K dx = r on the unknowns, r and dx of the rotor's size (zero at a support direction not
+  // held).
+  Eigen::VectorXd Solve(const Eigen::VectorXd& r) const {
+    const int nh = static_cast<int>(held_.size());
+    Eigen::VectorXd rs(nh);
+    for (int j = 0; j < nh; ++j) rs(j) = r(os_ + held_[j]);
+    std::vector<Eigen::VectorXd> y(blades_.size());
+    for (size_t b = 0; b < blades_.size(); ++b) {
+      const Blade& bl = *blades_[b];
+      y[b] = bl.lu.solve(r.segment(bl.o, bl.n));
+      rs -= bl.K_sb * y[b];
+    }
+    const Eigen::VectorXd xs = nh > 0 ? Eigen::VectorXd(schur_.solve(rs)) : Eigen::VectorXd();
+    Eigen::VectorXd dx = Eigen::VectorXd::Zero(r.size());
+    for (size_t b = 0; b < blades_.size(); ++b) {
+      const Blade& bl = *blades_[b];
+      dx.segment(bl.o, bl.n) = nh > 0 ? Eigen::VectorXd(y[b] - bl.X * xs) : y[b];
+    }
+    for (int j = 0; j < nh; ++j) dx(os_ + held_[j]) = xs(j);
+    return dx;
+  }
+
+ private:
+  struct Blade {
+    int o = 0, n = 0;
+    Eigen::SparseLU<SparseMatrix> lu;
+    Eigen::MatrixXd K_sb, X;  // X = K_bb^-1 K_bs
+  };
+  std::vector<std::unique_ptr<Blade>> blades_;  // SparseLU does not move
+  std::vector<int> held_;
+  int os_ = 0;
+  Eigen::PartialPivLU<Eigen::MatrixXd> schur_;
+};
 
 }  // namespace
 
@@ -69,6 +141,14 @@ RotorEvaluation EvaluateRotor(const Model& model, const Eigen::VectorXd& Z,
     out.root_loads.push_back(lin.root_loads);
     out.drive_torque.push_back(lin.drive_torque);
     if (!stiffness) continue;
+    if (b == 0) {  // every blade's pattern is the first's
+      const size_t nnz = static_cast<size_t>(lin.K.nonZeros()) * model.blade_count() + ns;
+      tk.reserve(nnz);
+      if (matrices) {
+        td.reserve(static_cast<size_t>(lin.D.nonZeros()) * model.blade_count() + ns);
+        tm.reserve(static_cast<size_t>(lin.M.nonZeros()) * model.blade_count() + ns);
+      }
+    }
     ScatterBlade(model, b, lin.K, &tk);
     if (!matrices) continue;
     ScatterBlade(model, b, lin.D, &td);
@@ -113,33 +193,29 @@ SupportEnergy CalcSupportEnergy(const Model& model, const Eigen::VectorXd& s,
 RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start,
                              const BladeDrive& hub) {
   constexpr int kMaxIterations = 30;
-  const int n = RotorDofs(model), os = SupportOffset(model);
+  const int n = RotorDofs(model);
   // The unknowns: every blade coordinate and the support directions held by a spring.
-  std::vector<int> unknown;
-  for (int i = 0; i < n; ++i)
-    if (i < os || model.support[i - os].stiffness > 0) unknown.push_back(i);
-  const int nu = static_cast<int>(unknown.size());
-  Eigen::SparseMatrix<double> P(n, nu);  // unknowns -> Z
-  for (int k = 0; k < nu; ++k) P.insert(unknown[k], k) = 1.0;
+  std::vector<int> held;
+  for (int k = 0; k < model.support_count(); ++k)
+    if (model.support[k].stiffness > 0) held.push_back(k);
   // Round-off floor of the correction: 1e-13 of the blade's size (m, rad).
   const double floor = 1e-13 * std::max(model.axis_length, 1.0);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   RotorStatic out;
   out.Z = start;
+  RotorStiffnessLU lu;
   for (out.iterations = 1; out.iterations <= kMaxIterations; ++out.iterations) {
     const RotorEvaluation e = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::stiffness);
-    const SparseMatrix K = P.transpose() * e.K * P;
-    Eigen::SparseLU<SparseMatrix> lu(K);
-    if (lu.info() != Eigen::Success) {
+    if (!lu.Factorize(model, e.K, held)) {
       out.message = "the rotor's stiffness matrix on its support is singular";
       return out;
     }
-    const Eigen::VectorXd dx = lu.solve(-(P.transpose() * e.residual));
+    const Eigen::VectorXd dx = lu.Solve(-e.residual);
     if (!dx.allFinite()) {
       out.message = "a non-finite correction of the rotor's static state";
       return out;
     }
-    out.Z += P * dx;
+    out.Z += dx;
     if (dx.lpNorm<Eigen::Infinity>() <= std::max(floor, 1e-11 * out.Z.lpNorm<Eigen::Infinity>())) {
       out.converged = true;
       return out;

@@ -36,25 +36,41 @@ constexpr double kTimeInvariance = 1e-8;
 // docs/equations.md, "Rotor stability"); content beyond kBeyond relative fails the speed.
 constexpr int kSamples = 8, kHarmonics = 3;
 constexpr double kBeyond = 1e-9;
-constexpr double kStepAngle = 0.08;
+constexpr double kStepAngle = 0.12;
 
 const std::complex<double> kI(0, 1);
 
-Eigen::MatrixXd ReduceMatrix(const SparseMatrix& A, const Eigen::MatrixXd& P) {
-  return P.transpose() * (A * P);
-}
-
-// The reduction X -> Z, Z = P X, and the labels of blade 1's modes.
+// The reduction X -> Z, Z = P X, P = diag(Phi_1, ..., Phi_N, I), and the labels of blade 1's
+// modes.
 struct Reduction {
-  Eigen::MatrixXd P;
+  std::vector<Eigen::MatrixXd> Phi;  // per blade
+  std::vector<int> offset;           // of each blade in Z, then the support's
   std::vector<std::string> blade_labels;  // F1, L1, ... of the basis, by frequency
   std::string message;
 };
 
+// P^T A P by P's blocks (A P: each blade's columns times its basis; then P^T of that by rows).
+Eigen::MatrixXd ReduceMatrix(const SparseMatrix& A, const Reduction& r) {
+  const int N = static_cast<int>(r.Phi.size()), m = static_cast<int>(r.Phi[0].cols());
+  const int os = r.offset[N], ns = static_cast<int>(A.cols()) - os;
+  Eigen::MatrixXd AP(A.rows(), N * m + ns);
+  for (int b = 0; b < N; ++b) {
+    const int n = static_cast<int>(r.Phi[b].rows());
+    AP.middleCols(b * m, m) = A.middleCols(r.offset[b], n) * r.Phi[b];
+  }
+  AP.rightCols(ns) = A.rightCols(ns);
+  Eigen::MatrixXd out(N * m + ns, N * m + ns);
+  for (int b = 0; b < N; ++b) {
+    const int n = static_cast<int>(r.Phi[b].rows());
+    out.middleRows(b * m, m) = r.Phi[b].transpose() * AP.middleRows(r.offset[b], n);
+  }
+  out.bottomRows(ns) = AP.bottomRows(ns);
+  return out;
+}
+
 Reduction Reduce(const Model& model, const Eigen::VectorXd& Z, const RotorEvaluation& e, int m) {
-  const int N = model.blade_count(), ns = model.support_count();
+  const int N = model.blade_count();
   Reduction r;
-  r.P = Eigen::MatrixXd::Zero(RotorDofs(model), N * m + ns);
   std::vector<std::pair<const Model*, Eigen::MatrixXd>> bases;  // one per distinct blade
   for (int b = 0; b < N; ++b) {
     const Model& blade = model.BladeModel(b);
@@ -70,9 +86,10 @@ Reduction Reduce(const Model& model, const Eigen::VectorXd& Z, const RotorEvalua
       bases.emplace_back(&blade, basis.Phi);
       it = std::prev(bases.end());
     }
-    r.P.block(o, b * m, nb, m) = it->second;
+    r.Phi.push_back(it->second);
+    r.offset.push_back(o);
   }
-  r.P.bottomRightCorner(ns, ns).setIdentity();
+  r.offset.push_back(SupportOffset(model));
   const Model& first = model.BladeModel(0);
   const std::vector<EnergyFractions> fractions = CalcEnergyFractions(
       first, Z.segment(BladeOffset(model, 0), first.free_dofs()),
@@ -86,15 +103,13 @@ struct Reduced {
   Eigen::MatrixXd M, D, K;
 };
 Reduced EvaluateReduced(const Model& model, const Eigen::VectorXd& Z, double omega, double psi,
-                        const Eigen::MatrixXd& P, RotorEvaluation* evaluation = nullptr) {
+                        const Reduction& P) {
   BladeDrive hub;
   hub.omega = omega;
   hub.azimuth = psi;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(Z.size());
-  RotorEvaluation e = EvaluateRotor(model, Z, zero, zero, hub, Jacobians::all);
-  Reduced r{ReduceMatrix(e.M, P), ReduceMatrix(e.D, P), ReduceMatrix(e.K, P)};
-  if (evaluation) *evaluation = std::move(e);
-  return r;
+  const RotorEvaluation e = EvaluateRotor(model, Z, zero, zero, hub, Jacobians::all);
+  return {ReduceMatrix(e.M, P), ReduceMatrix(e.D, P), ReduceMatrix(e.K, P)};
 }
 
 // Candidate labels of the rotor's modes and each one's share of a mode's content c (in the
@@ -223,8 +238,7 @@ std::vector<RotorMode> LabelRoots(const std::vector<Root>& roots, const Labeller
   return modes;
 }
 
-// The steady state at omega: from `start` where it converges, else from scratch; then checked
-// at another hub angle.
+// The steady state at omega: from `start` where it converges, else from scratch.
 std::string SolveSteadyState(const Model& model, double omega, const StabilityOptions& options,
                              const Eigen::VectorXd* start, Eigen::VectorXd* Z) {
   BladeDrive hub;
@@ -241,23 +255,6 @@ std::string SolveSteadyState(const Model& model, double omega, const StabilityOp
   if (!st.converged) {
     st = SolveRotorSteadyState(model, hub, options.equilibrium).rotor;
     if (!st.converged) return "no steady state: " + st.message;
-  }
-  // The state at another hub angle: the residual there, each row over its stiffness, is the
-  // Jacobi estimate of how far that angle's static state is (an out-of-balance force over
-  // the support's spring, a blade's weight turned over its hinge's stiffness).
-  hub.azimuth = kCheckAzimuth;
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(st.Z.size());
-  const RotorEvaluation e = EvaluateRotor(model, st.Z, zero, zero, hub, Jacobians::stiffness);
-  const double size = std::max(st.Z.lpNorm<Eigen::Infinity>(), model.axis_length);
-  double away = 0;
-  for (Eigen::Index i = 0; i < e.residual.size(); ++i) {
-    const double k = std::abs(e.K.coeff(i, i));
-    if (k > 0) away = std::max(away, std::abs(e.residual(i)) / k);
-  }
-  if (!(away <= kSteadyTolerance * size)) {
-    return "the rotor's static state turns with the hub (gravity in the rotor plane, or "
-           "dissimilar blades that load the hub unevenly): there is no steady state to "
-           "linearize about";
   }
   *Z = st.Z;
   return {};
@@ -358,7 +355,32 @@ StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMet
     out.failure = red.message;
     return out;
   }
-  const Reduced r0{ReduceMatrix(e0.M, red.P), ReduceMatrix(e0.D, red.P), ReduceMatrix(e0.K, red.P)};
+  // The state at another hub angle: the residual there, each row over its stiffness, is the
+  // Jacobi estimate of how far that angle's static state is (an out-of-balance force over
+  // the support's spring, a blade's weight turned over its hinge's stiffness; on a row without
+  // stiffness, a free support direction, over m Omega^2: a free mass's response to a force
+  // turning at 1/rev).
+  {
+    BladeDrive hub;
+    hub.omega = omega;
+    hub.azimuth = kCheckAzimuth;
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(out.Z.size());
+    const RotorEvaluation e = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::none);
+    const double size = std::max(out.Z.lpNorm<Eigen::Infinity>(), model.axis_length);
+    const Eigen::VectorXd k = e0.K.diagonal().cwiseAbs(), mass = e0.M.diagonal().cwiseAbs();
+    double away = 0;
+    for (Eigen::Index i = 0; i < e.residual.size(); ++i) {
+      const double scale = k(i) > 0 ? k(i) : mass(i) * omega * omega;
+      if (scale > 0) away = std::max(away, std::abs(e.residual(i)) / scale);
+    }
+    if (!(away <= kSteadyTolerance * size)) {
+      out.failure = "the rotor's static state turns with the hub (gravity in the rotor plane, or "
+                    "dissimilar blades that load the hub unevenly): there is no steady state to "
+                    "linearize about";
+      return out;
+    }
+  }
+  const Reduced r0{ReduceMatrix(e0.M, red), ReduceMatrix(e0.D, red), ReduceMatrix(e0.K, red)};
   const Eigen::VectorXd support_mass = r0.M.diagonal().tail(ns);
   const Labeller labeller(model, m, red.blade_labels, support_mass, omega);
   std::vector<Root> roots;
@@ -366,7 +388,7 @@ StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMet
     // Multiblade coordinates; at rest nothing turns and the system is time invariant as it is.
     const MultibladeSystem q = ToMultiblade(r0.M, r0.D, r0.K, N, m, ns, 0.0, omega);
     if (method == StabilityMethod::mbc && omega != 0) {
-      const Reduced r1 = EvaluateReduced(model, out.Z, omega, kCheckAzimuth, red.P);
+      const Reduced r1 = EvaluateReduced(model, out.Z, omega, kCheckAzimuth, red);
       const MultibladeSystem q1 = ToMultiblade(r1.M, r1.D, r1.K, N, m, ns, kCheckAzimuth, omega);
       const double change = std::max({(q1.M - q.M).norm() / q.M.norm(),
                                       (q1.D - q.D).norm() / std::max(q.D.norm(), 1e-300),
@@ -385,7 +407,7 @@ StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMet
     for (int k = 0; k < kSamples; ++k) {
       const Reduced rk = k == 0 ? r0
                                 : EvaluateReduced(model, out.Z, omega,
-                                                  2 * std::numbers::pi * k / kSamples, red.P);
+                                                  2 * std::numbers::pi * k / kSamples, red);
       Ms.push_back(rk.M);
       Ds.push_back(rk.D);
       Ks.push_back(rk.K);
@@ -406,7 +428,8 @@ StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMet
     }
     // Steps: the periodic coefficients couple the blades through the support, and Magnus'
     // error is that of the coupled motion: h w_s <= kStepAngle for the support's fastest
-    // direction w_s (on the whole rotor's mass), 5e-7 of the roots measured.
+    // direction w_s (on the whole rotor's mass): 3e-8 of the roots measured on the example
+    // case, 3e-6 at twice the step.
     double w_s = omega;
     for (int d = 0; d < ns; ++d) {
       const int i = N * m + d;

@@ -91,33 +91,48 @@ TEST(Floquet, FourierSeriesIsExactForTheHarmonicsItHolds) {
   EXPECT_GT(beyond, 0.9);
 }
 
-// The exponents, frequencies resolved, equal the constant system's eigenvalues to 1e-7: the
-// Magnus integrator over 1024 steps (every coefficient turns here at 1/rev and 2/rev, and a
-// mode at 9.3/rev is coupled with the others: the fourth-order error is 2e-3 at 64 steps, 1e-6
-// at 512, 16 times less at each doubling), the multipliers' logarithms and the harmonics seen
-// in Q.
-// Also with a mode at 9.3 per rev beside modes below 1/rev (the estimate from the solution's
-// rate picks the harmonic the steps alone could not reach) and the same with all frequencies
-// shifted: the resolution does not depend on where Im ln(mu) / T falls.
+// The largest relative distance from each of `reference` to the nearest exponent.
+double ExponentError(const Eigen::VectorXcd& reference, const FloquetResult& f) {
+  double worst = 0;
+  for (const std::complex<double>& l : reference) {
+    double nearest = 1e300;
+    for (const FloquetExponent& e : f.exponents) nearest = std::min(nearest, std::abs(e.lambda - l));
+    worst = std::max(worst, nearest / std::abs(l));
+  }
+  return worst;
+}
+
+FloquetResult Solve(const Constant& q, int steps) {
+  return SolveFloquet(
+      Periodic(q), steps,
+      [](double psi) -> Eigen::MatrixXd {
+        return MakeMultibladeTransform(kBlades, 1, kSupport, psi).T.inverse();
+      },
+      Eigen::VectorXd::Ones(kN));
+}
+
+// The exponents, frequencies resolved, equal the constant system's eigenvalues: the Magnus
+// integrator, the multipliers' logarithms and the harmonics seen in Q. Every coefficient turns
+// here at 1/rev and 2/rev, and in the second system a mode at 9.3 per rev is coupled with the
+// others (the estimate from the solution's rate picks the harmonic the steps alone could not
+// reach); in the third all frequencies are shifted, so that the resolution does not depend on
+// where Im ln(mu) / T falls. At 256 steps per revolution to 1e-7 (measured 8e-14, 8e-9,
+// 1e-11); and the integrator is of sixth order: halving the steps from 256 to 128 makes the
+// error 64 times larger (measured 64.2 and 64.2, held above 40) where it is above round-off.
 TEST(Floquet, ExponentsOfASystemPeriodicByACoordinateChangeAreItsConstantEigenvalues) {
   for (const Eigen::Vector4d& w : {Eigen::Vector4d(3.0, 7.0, 9.0, 12.0),
                                    Eigen::Vector4d(3.0, 7.0, 93.0, 12.0),
                                    Eigen::Vector4d(13.0, 27.0, 49.0, 62.0)}) {
     const Constant q = MakeConstant(w);
     const Eigen::VectorXcd reference = ConstantEigenvalues(q);
-    const FloquetResult f = SolveFloquet(
-        Periodic(q), 1024,
-        [](double psi) -> Eigen::MatrixXd {
-          return MakeMultibladeTransform(kBlades, 1, kSupport, psi).T.inverse();
-        },
-        Eigen::VectorXd::Ones(kN));
+    const FloquetResult f = Solve(q, 256), coarse = Solve(q, 128);
     ASSERT_TRUE(f.ok) << f.message;
     ASSERT_EQ(f.exponents.size(), 2u * kN);
     EXPECT_EQ(f.unresolved, 0);
-    for (const std::complex<double>& l : reference) {
-      double nearest = 1e300;
-      for (const FloquetExponent& e : f.exponents) nearest = std::min(nearest, std::abs(e.lambda - l));
-      EXPECT_LT(nearest, 1e-7 * std::abs(l)) << l << " of " << w.transpose();
+    const double error = ExponentError(reference, f), coarse_error = ExponentError(reference, coarse);
+    EXPECT_LT(error, 1e-7) << w.transpose();
+    if (coarse_error > 1e-10) {
+      EXPECT_GT(coarse_error / error, 40.0) << w.transpose();
     }
   }
 }
@@ -127,12 +142,7 @@ TEST(Floquet, ExponentsOfASystemPeriodicByACoordinateChangeAreItsConstantEigenva
 TEST(Floquet, AModeDecayingFasterThanItsMultiplierResolvesIsLeftOut) {
   Constant q = MakeConstant(Eigen::Vector4d(3.0, 7.0, 9.0, 12.0));
   q.D(3, 3) = 80.0;  // the support coordinate overdamped: lambda near -1.8 and -78 1/s
-  const FloquetResult f = SolveFloquet(
-      Periodic(q), 64,
-      [](double psi) -> Eigen::MatrixXd {
-        return MakeMultibladeTransform(kBlades, 1, kSupport, psi).T.inverse();
-      },
-      Eigen::VectorXd::Ones(kN));
+  const FloquetResult f = Solve(q, 64);
   ASSERT_TRUE(f.ok) << f.message;
   EXPECT_GT(f.unresolved, 0);
   EXPECT_EQ(f.exponents.size() + f.unresolved, 2u * kN);
