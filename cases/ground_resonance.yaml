@@ -1,7 +1,8 @@
 # Ground resonance of a four-bladed articulated rotor: each blade on a flap and a lag hinge
 # with a lag damper, the hub on the airframe's springs and dampers in the rotor plane. The
-# support's masses are the airframe's share at the hub, the rotor's excluded (the data of the
-# classical example in Johnson, Rotorcraft Aeromechanics, 2013, ch. 16, with elastic blades).
+# support's masses are the airframe's share at the hub, the rotor's excluded (the support's data
+# of the classical example in Johnson, Rotorcraft Aeromechanics, 2013, ch. 16; here with
+# uniform elastic blades and a stronger lag damper). docs/ground-resonance.md has the diagrams.
 #
 # The lag hinge sits e = 0.3048 m from the hub centre with no spring: the lag frequency is
 # close to nu = sqrt(3 e / (2 (R - e))) = 0.25 per rev, so the regressing lag mode in the

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "reference/ground_resonance.h"
+#include "rotorbeam/analysis/floquet.h"
 #include "rotorbeam/analysis/multiblade.h"
 #include "rotorbeam/analysis/rotor_system.h"
 #include "rotorbeam/analysis/simulation.h"
@@ -312,6 +313,49 @@ TEST(Stability, FloquetOnIdenticalBladesEqualsTheMultibladeResult) {
       }
     }
   }
+}
+
+// A two-bladed rotor on an anisotropic support: its equations are periodic in any coordinates
+// (the cyclic pair that would couple with the hub does not exist for N = 2), and only Floquet
+// theory applies. rotorbeam's Floquet exponents of its rotor (each blade reduced to its two
+// lowest modes: ten, with the stiff blades' elastic modes at 1e5 rad/s and more, would spoil
+// the integration at its steps, which Liouville's check refuses) against those of Coleman's
+// equations for N = 2, the same Floquet solver applied to the reference's periodic matrices
+// (its Fourier series from 8 hub angles, 512 steps per revolution, which the solver's own test
+// shows converged to 1e-10), below, at and above the crossing of the lag and support
+// frequencies: measured 1.03e-6 of each root at 20 rad/s (the reduction's error, 1.3e-5 with
+// one mode, as above), less at 30 and 45; held to 2e-6.
+TEST(Stability, TwoBladesOnAnAnisotropicSupportHaveTheFloquetExponentsOfColemansEquations) {
+  GroundResonanceRotor r = Reference(300.0, 1000.0);
+  r.blades = 2;
+  const Model model = BuildModel(RotorbeamCase(r));
+  for (const double omega : {20.0, 30.0, 45.0}) {
+    const StabilityAtSpeed s = SolveStabilityAt(model, omega, StabilityMethod::floquet, Options(StabilityMethod::floquet, 2));
+    ASSERT_TRUE(s.failure.empty()) << s.failure;
+    std::vector<Eigen::MatrixXd> M, D, K;
+    for (int k = 0; k < 8; ++k) {
+      const GroundResonanceMatrices g = GroundResonanceEquations(r, 2 * std::numbers::pi * k / 8, omega);
+      M.push_back(g.M);
+      D.push_back(g.D);
+      K.push_back(g.K);
+    }
+    PeriodicSystem sys;
+    sys.omega = omega;
+    sys.M = FourierSeries(M, 3);
+    sys.D = FourierSeries(D, 3);
+    sys.K = FourierSeries(K, 3);
+    const FloquetResult f = SolveFloquet(
+        sys, 512,
+        [](double psi) -> Eigen::MatrixXd { return MakeMultibladeTransform(2, 1, 2, psi).T.inverse(); },
+        Eigen::VectorXd::Ones(4));
+    ASSERT_TRUE(f.ok) << f.message;
+    Eigen::VectorXcd reference(f.exponents.size());
+    for (size_t k = 0; k < f.exponents.size(); ++k) reference(k) = f.exponents[k].lambda;
+    EXPECT_LT(RootError(reference, Roots(s)), 2e-6) << omega;
+  }
+  // ten modes: the speed fails and says why, rather than give the spoiled roots
+  const StabilityAtSpeed stiff = SolveStabilityAt(model, 20.0, StabilityMethod::floquet, Options(StabilityMethod::floquet, kModes));
+  EXPECT_NE(stiff.failure.find("fewer modes per blade"), std::string::npos) << stiff.failure;
 }
 
 // One lag damper inoperative (blade 4's, `rotor.blade_changes`): dampers of 3000 N m s/rad and

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <fmt/format.h>
 #include <numbers>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -46,6 +47,9 @@ namespace {
 
 // Multipliers this close (relative) are one: a repeated multiplier split by round-off.
 constexpr double kEqualMultipliers = 1e-8;
+// ln det Phi(T) equals int tr A dt to this fraction of 1 + |int tr A dt| (Liouville).
+constexpr double kLiouville = 1e-6;
+constexpr double kPivotRange = 1e-10;
 // Multipliers below this fraction of the largest are round-off of the monodromy matrix's
 // eigen-solution (its error is 1e-16 of the largest) to more than 1e-8 of themselves.
 constexpr double kResolvable = 1e-8;
@@ -84,11 +88,13 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
   // the steps.
   std::vector<Eigen::MatrixXd> Y(steps + 1);
   Y[0] = Eigen::MatrixXd::Identity(2 * n, 2 * n);
+  double trace = 0;  // int_0^T tr A dt, by the steps' Gauss rule
   for (int k = 0; k < steps; ++k) {
     const double t = k * h;
     const Eigen::MatrixXd A1 = FirstOrder(system, w, system.omega * (t + c1 * h));
     const Eigen::MatrixXd A2 = FirstOrder(system, w, system.omega * (t + 0.5 * h));
     const Eigen::MatrixXd A3 = FirstOrder(system, w, system.omega * (t + c3 * h));
+    trace += h * (5 * A1.trace() + 8 * A2.trace() + 5 * A3.trace()) / 18;
     const Eigen::MatrixXd a1 = h * A2, a2 = (r15 * h / 3) * (A3 - A1),
                           a3 = (10 * h / 3) * (A3 - 2 * A2 + A1);
     const Eigen::MatrixXd C1 = bracket(a1, a2);
@@ -96,8 +102,35 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
     const Eigen::MatrixXd Om = a1 + a3 / 12 + (1.0 / 240) * bracket(-20 * a1 - a3 + C1, a2 + C2);
     Y[k + 1] = Om.exp() * Y[k];
   }
+  // Liouville's formula, det Phi(T) = exp(int_0^T tr A dt): an integration that the
+  // stiffest modes spoil (h times their frequency far above 1, where they couple with the
+  // periodic terms) breaks it. The determinant is resolved where the LU's pivots span less
+  // than kPivotRange (a mode that decays by more leaves it to round-off: then unchecked).
+  double log_det = 0, smallest = 1e300, biggest = 0;
+  if (Y[steps].allFinite()) {
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Y[steps]);
+    for (int i = 0; i < 2 * n; ++i) {
+      const double u = std::abs(lu.matrixLU()(i, i));
+      log_det += std::log(u);
+      smallest = std::min(smallest, u);
+      biggest = std::max(biggest, u);
+    }
+  }
+  const bool resolved = smallest >= kPivotRange * biggest;
+  out.liouville = resolved ? std::abs(log_det - trace) : std::nan("");
   if (!Y[steps].allFinite()) {
-    out.message = "the monodromy matrix is not finite";
+    out.message = fmt::format("the monodromy matrix is not finite: fewer modes per blade (their "
+                              "highest frequencies times the step of {} per revolution are too "
+                              "large)",
+                              steps);
+    return out;
+  }
+  if (resolved && !(out.liouville <= kLiouville * (1 + std::abs(trace)))) {
+    out.message = fmt::format(
+        "the monodromy matrix is not accurate (ln det Phi(T) = {:.6g} against Liouville's "
+        "int tr A dt = {:.6g}): fewer modes per blade (their highest frequencies times the "
+        "step of {} per revolution are too large)",
+        log_det, trace, steps);
     return out;
   }
   Eigen::VectorXd scale(2 * n);  // y = diag(scale) (x, x')

@@ -61,6 +61,11 @@ struct FloquetResult {
   std::vector<FloquetExponent> exponents;
   int unresolved = 0;
   int steps = 0;  ///< of the integration over one revolution
+  /// |ln det Phi(T) - int_0^T tr A dt|: Liouville's formula's defect, the integration's check
+  /// (above 1e-6 (1 + |int tr A dt|) the result is refused: not ok, `message` says why); NaN
+  /// where the determinant is not resolved (the LU's pivots span more than 1e10: a fast
+  /// decaying mode), as is a monodromy matrix that is not finite.
+  double liouville = 0;
 };
 
 /// The monodromy matrix of eq. (1) by the sixth-order Magnus integrator (three Gauss points
