@@ -326,8 +326,10 @@ done
 # 8d. stability: the rotor's modes in the non-rotating frame over speed. The example's four
 # identical blades take multiblade coordinates (auto) and are stable; with blade 4's lag damper
 # inoperative Floquet theory applies and the rotor is unstable near the crossings. The table,
-# the JSON of docs/results.md, the CSV and the pictures.
-if expect_exit 0 "stability --out" "$exe" stability "$src/cases/ground_resonance.yaml" \
+# the JSON of docs/results.md, the CSV and the pictures. (The example's blades on 6 elements:
+# the same modes to the plot's eye, a third of the time in the sanitized build.)
+sed -e 's/elements: 20/elements: 6/' "$src/cases/ground_resonance.yaml" >"$work/gr.yaml"
+if expect_exit 0 "stability --out" "$exe" stability "$work/gr.yaml" \
     --omega-range 10:30:5 --modes 4 --out "$work/st" --json "$work/st.json"; then
   grep -q "stable at every speed solved" "$work/out" || fail "stability: the table's verdict"
   python3 - "$work/st.json" <<'PY' || fail "stability: JSON"
@@ -347,7 +349,7 @@ PY
     fail "stability: picture"
 fi
 sed -e 's/^  # blade_changes:/  blade_changes:/' -e 's/^  #   - { blade: 4/    - { blade: 4/' \
-    "$src/cases/ground_resonance.yaml" >"$work/gr_off.yaml"
+    "$work/gr.yaml" >"$work/gr_off.yaml"
 if expect_exit 0 "stability, one damper off" "$exe" stability "$work/gr_off.yaml" \
     --omega-range 20:30:3 --modes 2 --json "$work/st_off.json" --quiet; then
   python3 -c "
@@ -367,15 +369,15 @@ for args in "--method mbc:--method" "--omega-range 30:10:5:--omega-range" \
     [ ! -e "$work/bad.json" ] || fail "stability ${args%:*}: wrote a result"
   fi
 done
-sed -e 's/blades: 4/blades: 2/' "$src/cases/ground_resonance.yaml" >"$work/gr_two.yaml"
+sed -e 's/blades: 4/blades: 2/' "$work/gr.yaml" >"$work/gr_two.yaml"
 if expect_exit 2 "stability --method mbc, two blades" "$exe" stability "$work/gr_two.yaml" --method mbc; then
   grep -qF "three blades" "$work/err" || fail "stability two blades: message"
 fi
-sed -e 's/gravity: \[0, 0, -9.81\]/gravity: [9.81, 0, 0]/' "$src/cases/ground_resonance.yaml" >"$work/gr_g.yaml"
+sed -e 's/gravity: \[0, 0, -9.81\]/gravity: [9.81, 0, 0]/' "$work/gr.yaml" >"$work/gr_g.yaml"
 if expect_exit 2 "stability, gravity in the rotor plane" "$exe" stability "$work/gr_g.yaml"; then
   grep -qF "rotor.gravity" "$work/err" || fail "stability gravity: message lacks rotor.gravity"
 fi
-sed -e 's/EA: 1.0e9/EA: 1.4e7/g' "$src/cases/ground_resonance.yaml" >"$work/gr_soft.yaml"
+sed -e 's/EA: 1.0e9/EA: 1.4e7/g' "$work/gr.yaml" >"$work/gr_soft.yaml"
 if expect_exit 1 "stability, a speed beyond small strains" "$exe" stability "$work/gr_soft.yaml" \
     --omega-range 5:25:3 --modes 2 --json "$work/st_soft.json" --quiet; then
   grep -q "stability at omega = 25 rad/s failed" "$work/err" || fail "stability soft: the failed speed said"

@@ -363,7 +363,8 @@ TEST(Stability, TwoBladesOnAnAnisotropicSupportHaveTheFloquetExponentsOfColemans
 // -0.32 1/s), blade 4 without makes it unstable, and only Floquet theory applies. Its growth
 // rate against `simulate` of the same rotor, nonlinear, from the steady state, set moving by a
 // short in-plane load on blade 1's tip: the hub's in-plane motion over the last two seconds
-// of four, when the stable modes have decayed, grows at the rate of the fitted line through
+// of four (the sanitized build: the last 1.5 s of 3, 3.2% apart), when the stable modes have
+// decayed, grows at the rate of the fitted line through
 // the logarithms of its peaks. Measured 0.85% apart; held to 5% (the fit's share of decaying
 // modes, and the integrator's numerical damping at these steps, 1e-5 per period).
 TEST(Stability, FloquetGrowthWithOneDamperOffIsThatOfTheSimulation) {
@@ -395,7 +396,7 @@ TEST(Stability, FloquetGrowthWithOneDamperOffIsThatOfTheSimulation) {
   ASSERT_GT(growth, 0.5);
   SimulationOptions o;
   o.dt = 2e-3;
-  o.t_end = 4.0;
+  o.t_end = testing::kSanitized ? 3.0 : 4.0;  // the sanitized build fits over its last 1.5 s
   std::vector<double> t, x;
   const SimulationResult run = Simulate(model, o, [&](const SimulationSample& s) {
     t.push_back(s.t);
@@ -405,7 +406,7 @@ TEST(Stability, FloquetGrowthWithOneDamperOffIsThatOfTheSimulation) {
   // peaks of the in-plane excursion over the last two seconds, and the least-squares line
   std::vector<double> pt, px;
   for (size_t k = 1; k + 1 < x.size(); ++k)
-    if (t[k] > 2.0 && x[k] > x[k - 1] && x[k] >= x[k + 1]) {
+    if (t[k] > o.t_end / 2 && x[k] > x[k - 1] && x[k] >= x[k + 1]) {
       pt.push_back(t[k]);
       px.push_back(std::log(x[k]));
     }
