@@ -204,6 +204,7 @@ RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start,
   RotorStatic out;
   out.Z = start;
   RotorStiffnessLU lu;
+  double last = 0;  // the last correction's size
   for (out.iterations = 1; out.iterations <= kMaxIterations; ++out.iterations) {
     const RotorEvaluation e = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::stiffness);
     if (!lu.Factorize(model, e.K, held)) {
@@ -216,10 +217,15 @@ RotorStatic SolveRotorStatic(const Model& model, const Eigen::VectorXd& start,
       return out;
     }
     out.Z += dx;
-    if (dx.lpNorm<Eigen::Infinity>() <= std::max(floor, 1e-11 * out.Z.lpNorm<Eigen::Infinity>())) {
+    // converged: this correction, or the next one that Newton's quadratic convergence
+    // predicts from the last two (|dx_k|^2 / |dx_k-1|), below the tolerance
+    const double size = dx.lpNorm<Eigen::Infinity>();
+    const double tolerance = std::max(floor, 1e-11 * out.Z.lpNorm<Eigen::Infinity>());
+    if (size <= tolerance || (last > 0 && size <= 1e-2 * last && size * size / last <= tolerance)) {
       out.converged = true;
       return out;
     }
+    last = size;
   }
   out.message = fmt::format("Newton's method did not settle the rotor on its support in {} "
                             "iterations",

@@ -335,123 +335,135 @@ void CheckStabilityRequest(const Case& c, const Model& model, const StabilityOpt
   }
 }
 
+namespace {
+
+// The state at another hub angle: the residual there, each row over its stiffness, is the
+// Jacobi estimate of how far that angle's static state is (an out-of-balance force over the
+// support's spring, a blade's weight turned over its hinge's stiffness; on a row without
+// stiffness, a free support direction, over m Omega^2: a free mass's response to a force
+// turning at 1/rev). A failure, or empty.
+std::string CheckSteadyState(const Model& model, const Eigen::VectorXd& Z, double omega,
+                             const RotorEvaluation& e0) {
+  BladeDrive hub;
+  hub.omega = omega;
+  hub.azimuth = kCheckAzimuth;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(Z.size());
+  const RotorEvaluation e = EvaluateRotor(model, Z, zero, zero, hub, Jacobians::none);
+  const double size = std::max(Z.lpNorm<Eigen::Infinity>(), model.axis_length);
+  const Eigen::VectorXd k = e0.K.diagonal().cwiseAbs(), mass = e0.M.diagonal().cwiseAbs();
+  double away = 0;
+  for (Eigen::Index i = 0; i < e.residual.size(); ++i) {
+    const double scale = k(i) > 0 ? k(i) : mass(i) * omega * omega;
+    if (scale > 0) away = std::max(away, std::abs(e.residual(i)) / scale);
+  }
+  if (away <= kSteadyTolerance * size) return {};
+  return "the rotor's static state turns with the hub (gravity in the rotor plane, or "
+         "dissimilar blades that load the hub unevenly): there is no steady state to "
+         "linearize about";
+}
+
+// The roots in multiblade coordinates (at rest nothing turns, and the system is time
+// invariant as it is), checked time invariant at kCheckAzimuth where `check`. A failure, or
+// empty.
+std::string MultibladeRoots(const Model& model, const Eigen::VectorXd& Z, double omega,
+                            const Reduction& red, const Reduced& r0, bool check,
+                            std::vector<Root>* roots) {
+  const int N = model.blade_count(), m = static_cast<int>(red.Phi[0].cols()),
+            ns = model.support_count();
+  const MultibladeSystem q = ToMultiblade(r0.M, r0.D, r0.K, N, m, ns, 0.0, omega);
+  if (check && omega != 0) {
+    const Reduced r1 = EvaluateReduced(model, Z, omega, kCheckAzimuth, red);
+    const MultibladeSystem q1 = ToMultiblade(r1.M, r1.D, r1.K, N, m, ns, kCheckAzimuth, omega);
+    const double change = std::max({(q1.M - q.M).norm() / q.M.norm(),
+                                    (q1.D - q.D).norm() / std::max(q.D.norm(), 1e-300),
+                                    (q1.K - q.K).norm() / q.K.norm()});
+    if (change > kTimeInvariance) {
+      return fmt::format(
+          "the rotor in multiblade coordinates is not time invariant (its matrices change by "
+          "{:.1e} of their size over the hub angle); --method floquet applies",
+          change);
+    }
+  }
+  const SecondOrderModes s = SolveSecondOrderModes(q.M, q.D, q.K);
+  for (Eigen::Index k = 0; k < s.lambda.size(); ++k) roots->push_back({s.lambda(k), s.shapes.col(k)});
+  return {};
+}
+
+// The Floquet exponents of the reduced rotor (its periodic matrices from kSamples hub
+// angles). A failure, or empty.
+std::string FloquetRoots(const Model& model, const Eigen::VectorXd& Z, double omega,
+                         const Reduction& red, const Reduced& r0, const Labeller& labeller,
+                         int min_steps, std::vector<Root>* roots, StabilityAtSpeed* out) {
+  const int N = model.blade_count(), m = static_cast<int>(red.Phi[0].cols()),
+            ns = model.support_count();
+  std::vector<Eigen::MatrixXd> Ms, Ds, Ks;
+  for (int k = 0; k < kSamples; ++k) {
+    const Reduced rk =
+        k == 0 ? r0 : EvaluateReduced(model, Z, omega, 2 * std::numbers::pi * k / kSamples, red);
+    Ms.push_back(rk.M);
+    Ds.push_back(rk.D);
+    Ks.push_back(rk.K);
+  }
+  PeriodicSystem sys;
+  sys.omega = omega;
+  double beyond_m = 0, beyond_d = 0, beyond_k = 0;
+  sys.M = FourierSeries(Ms, kHarmonics, &beyond_m);
+  sys.D = FourierSeries(Ds, kHarmonics, &beyond_d);
+  sys.K = FourierSeries(Ks, kHarmonics, &beyond_k);
+  const double beyond = std::max({beyond_m, beyond_d, beyond_k});
+  if (beyond > kBeyond) {
+    return fmt::format("the rotor's periodic coefficients have harmonics above {}/rev ({:.1e} "
+                       "of their size), which the Floquet analysis does not represent",
+                       kHarmonics, beyond);
+  }
+  // Steps: the periodic coefficients couple the blades through the support, and Magnus'
+  // error is that of the coupled motion: h w_s <= kStepAngle for the support's fastest
+  // direction w_s (on the whole rotor's mass): 3e-8 of the roots measured on the example
+  // case, 3e-6 at twice the step.
+  double w_s = omega;
+  for (int d = 0; d < ns; ++d) {
+    const int i = N * m + d;
+    if (r0.K(i, i) > 0) w_s = std::max(w_s, std::sqrt(r0.K(i, i) / r0.M(i, i)));
+  }
+  const double revolution = 2 * std::numbers::pi / omega;
+  out->floquet_steps =
+      std::max(min_steps, 8 * static_cast<int>(std::ceil(revolution * w_s / (8 * kStepAngle))));
+  const FloquetResult f = SolveFloquet(
+      sys, out->floquet_steps,
+      [&](double psi) -> Eigen::MatrixXd { return MakeMultibladeTransform(N, m, ns, psi).T.inverse(); },
+      labeller.Weights());
+  if (!f.ok) return "Floquet analysis: " + f.message;
+  for (const FloquetExponent& x : f.exponents) roots->push_back({x.lambda, x.content});
+  out->unresolved = f.unresolved;
+  return {};
+}
+
+}  // namespace
+
 StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMethod method,
-                                  const StabilityOptions& options, const Eigen::VectorXd* start) {
+                                  const StabilityOptions& options, const Eigen::VectorXd* start,
+                                  bool check_invariance) {
   StabilityAtSpeed out;
   out.omega = omega;
   out.failure = SolveSteadyState(model, omega, options, start, &out.Z);
   if (!out.failure.empty()) return out;
-  const int N = model.blade_count(), m = options.modes, ns = model.support_count();
-  RotorEvaluation e0;
-  Reduction red;
-  {
-    BladeDrive hub;
-    hub.omega = omega;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(out.Z.size());
-    e0 = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::all);
-    red = Reduce(model, out.Z, e0, m);
-  }
-  if (!red.message.empty()) {
-    out.failure = red.message;
-    return out;
-  }
-  // The state at another hub angle: the residual there, each row over its stiffness, is the
-  // Jacobi estimate of how far that angle's static state is (an out-of-balance force over
-  // the support's spring, a blade's weight turned over its hinge's stiffness; on a row without
-  // stiffness, a free support direction, over m Omega^2: a free mass's response to a force
-  // turning at 1/rev).
-  {
-    BladeDrive hub;
-    hub.omega = omega;
-    hub.azimuth = kCheckAzimuth;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(out.Z.size());
-    const RotorEvaluation e = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::none);
-    const double size = std::max(out.Z.lpNorm<Eigen::Infinity>(), model.axis_length);
-    const Eigen::VectorXd k = e0.K.diagonal().cwiseAbs(), mass = e0.M.diagonal().cwiseAbs();
-    double away = 0;
-    for (Eigen::Index i = 0; i < e.residual.size(); ++i) {
-      const double scale = k(i) > 0 ? k(i) : mass(i) * omega * omega;
-      if (scale > 0) away = std::max(away, std::abs(e.residual(i)) / scale);
-    }
-    if (!(away <= kSteadyTolerance * size)) {
-      out.failure = "the rotor's static state turns with the hub (gravity in the rotor plane, or "
-                    "dissimilar blades that load the hub unevenly): there is no steady state to "
-                    "linearize about";
-      return out;
-    }
-  }
+  BladeDrive hub;
+  hub.omega = omega;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(out.Z.size());
+  const RotorEvaluation e0 = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::all);
+  const Reduction red = Reduce(model, out.Z, e0, options.modes);
+  out.failure = red.message.empty() ? CheckSteadyState(model, out.Z, omega, e0) : red.message;
+  if (!out.failure.empty()) return out;
   const Reduced r0{ReduceMatrix(e0.M, red), ReduceMatrix(e0.D, red), ReduceMatrix(e0.K, red)};
-  const Eigen::VectorXd support_mass = r0.M.diagonal().tail(ns);
-  const Labeller labeller(model, m, red.blade_labels, support_mass, omega);
+  const Labeller labeller(model, options.modes, red.blade_labels,
+                          r0.M.diagonal().tail(model.support_count()), omega);
   std::vector<Root> roots;
-  if (method == StabilityMethod::mbc || omega == 0) {
-    // Multiblade coordinates; at rest nothing turns and the system is time invariant as it is.
-    const MultibladeSystem q = ToMultiblade(r0.M, r0.D, r0.K, N, m, ns, 0.0, omega);
-    if (method == StabilityMethod::mbc && omega != 0) {
-      const Reduced r1 = EvaluateReduced(model, out.Z, omega, kCheckAzimuth, red);
-      const MultibladeSystem q1 = ToMultiblade(r1.M, r1.D, r1.K, N, m, ns, kCheckAzimuth, omega);
-      const double change = std::max({(q1.M - q.M).norm() / q.M.norm(),
-                                      (q1.D - q.D).norm() / std::max(q.D.norm(), 1e-300),
-                                      (q1.K - q.K).norm() / q.K.norm()});
-      if (change > kTimeInvariance) {
-        out.failure = fmt::format(
-            "the rotor in multiblade coordinates is not time invariant (its matrices change by "
-            "{:.1e} of their size over the hub angle); --method floquet applies", change);
-        return out;
-      }
-    }
-    const SecondOrderModes s = SolveSecondOrderModes(q.M, q.D, q.K);
-    for (Eigen::Index k = 0; k < s.lambda.size(); ++k) roots.push_back({s.lambda(k), s.shapes.col(k)});
-  } else {
-    std::vector<Eigen::MatrixXd> Ms, Ds, Ks;
-    for (int k = 0; k < kSamples; ++k) {
-      const Reduced rk = k == 0 ? r0
-                                : EvaluateReduced(model, out.Z, omega,
-                                                  2 * std::numbers::pi * k / kSamples, red);
-      Ms.push_back(rk.M);
-      Ds.push_back(rk.D);
-      Ks.push_back(rk.K);
-    }
-    PeriodicSystem sys;
-    sys.omega = omega;
-    double beyond_m = 0, beyond_d = 0, beyond_k = 0;
-    sys.M = FourierSeries(Ms, kHarmonics, &beyond_m);
-    sys.D = FourierSeries(Ds, kHarmonics, &beyond_d);
-    sys.K = FourierSeries(Ks, kHarmonics, &beyond_k);
-    const double beyond = std::max({beyond_m, beyond_d, beyond_k});
-    if (beyond > kBeyond) {
-      out.failure = fmt::format("the rotor's periodic coefficients have harmonics above {}/rev "
-                                "({:.1e} of their size), which the Floquet analysis does not "
-                                "represent",
-                                kHarmonics, beyond);
-      return out;
-    }
-    // Steps: the periodic coefficients couple the blades through the support, and Magnus'
-    // error is that of the coupled motion: h w_s <= kStepAngle for the support's fastest
-    // direction w_s (on the whole rotor's mass): 3e-8 of the roots measured on the example
-    // case, 3e-6 at twice the step.
-    double w_s = omega;
-    for (int d = 0; d < ns; ++d) {
-      const int i = N * m + d;
-      if (r0.K(i, i) > 0) w_s = std::max(w_s, std::sqrt(r0.K(i, i) / r0.M(i, i)));
-    }
-    const double revolution = 2 * std::numbers::pi / omega;
-    out.floquet_steps = std::max(options.floquet_steps,
-                                 8 * static_cast<int>(std::ceil(revolution * w_s / (8 * kStepAngle))));
-    const FloquetResult f = SolveFloquet(
-        sys, out.floquet_steps,
-        [&](double psi) -> Eigen::MatrixXd {
-          return MakeMultibladeTransform(N, m, ns, psi).T.inverse();
-        },
-        labeller.Weights());
-    if (!f.ok) {
-      out.failure = "Floquet analysis: " + f.message;
-      return out;
-    }
-    for (const FloquetExponent& x : f.exponents) roots.push_back({x.lambda, x.content});
-    out.unresolved = f.unresolved;
-  }
-  out.modes = LabelRoots(roots, labeller);
+  out.failure = method == StabilityMethod::mbc || omega == 0
+                    ? MultibladeRoots(model, out.Z, omega, red, r0,
+                                      check_invariance && method == StabilityMethod::mbc, &roots)
+                    : FloquetRoots(model, out.Z, omega, red, r0, labeller, options.floquet_steps,
+                                   &roots, &out);
+  if (out.failure.empty()) out.modes = LabelRoots(roots, labeller);
   return out;
 }
 
@@ -464,10 +476,12 @@ StabilityResult SolveStability(const Model& model, const std::vector<double>& om
   res.modes = options.modes;
   std::vector<StabilityAtSpeed> speeds;
   std::vector<std::pair<double, Eigen::VectorXd>> solved;  // the last three (omega, Z)
+  bool checked = false;  // the multiblade system's time invariance, at a speed above rest
   for (size_t k = 0; k < omega.size(); ++k) {
     const Eigen::VectorXd start = Extrapolate(solved, omega[k]);
     speeds.push_back(SolveStabilityAt(model, omega[k], res.method, options,
-                                      start.size() ? &start : nullptr));
+                                      start.size() ? &start : nullptr, !checked));
+    checked = checked || (speeds.back().failure.empty() && omega[k] > 0);
     if (speeds.back().failure.empty()) {
       solved.emplace_back(omega[k], speeds.back().Z);
       if (solved.size() > 3) solved.erase(solved.begin());

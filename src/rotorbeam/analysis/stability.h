@@ -85,10 +85,13 @@ struct StabilityAtSpeed {
 /// `start` (a neighbouring speed's Z) where given and it converges there, else from scratch
 /// (SolveRotorSteadyState). The steady state must be one (the same at every hub angle: no
 /// gravity in the rotor plane, no out-of-balance), and with mbc the transformed system must be
-/// time invariant; else the speed fails, saying why.
+/// time invariant (checked where `check_invariance`: the theory says it is for identical
+/// blades, N >= 3, at a steady state; the check is against a model that is not); else the
+/// speed fails, saying why.
 StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMethod method,
                                   const StabilityOptions& options,
-                                  const Eigen::VectorXd* start = nullptr);
+                                  const Eigen::VectorXd* start = nullptr,
+                                  bool check_invariance = true);
 
 /// A mode's values over the speeds, NaN where it has no value (a failed speed, or a label
 /// that speed does not have).
@@ -117,8 +120,9 @@ struct StabilityResult {
   bool any_failed() const;
 };
 
-/// The modes over the speeds `omega` (ascending), each speed's steady state started from the
-/// last one solved. Progress and interruption as campbell's (campbell.h).
+/// The modes over the speeds `omega` (ascending), each speed's steady state started from an
+/// extrapolation of the last ones solved; multiblade coordinates checked time invariant at the
+/// first speed solved above rest. Progress and interruption as campbell's (campbell.h).
 StabilityResult SolveStability(const Model& model, const std::vector<double>& omega,
                                const StabilityOptions& options,
                                const std::function<void(int, int)>& progress = nullptr,
