@@ -348,6 +348,12 @@ PY
   grep -q 'id="frequency-support x"' "$work/st/stability.svg" && [ -s "$work/st/stability.png" ] ||
     fail "stability: picture"
 fi
+# The default range starts at rest, where the blades hang from their flap hinges: the next
+# speeds' states continue from there onto the stable branch (the extrapolation alone landed
+# on the inverted one, statically unstable: reported as unstable from 2.7 rad/s).
+if expect_exit 0 "stability from rest" "$exe" stability "$work/gr.yaml" --modes 4; then
+  grep -q "stable at every speed solved" "$work/out" || fail "stability from rest: $(tail -2 "$work/out")"
+fi
 sed -e 's/^  # blade_changes:/  blade_changes:/' -e 's/^  #   - { blade: 4/    - { blade: 4/' \
     "$work/gr.yaml" >"$work/gr_off.yaml"
 if expect_exit 0 "stability, one damper off" "$exe" stability "$work/gr_off.yaml" \

@@ -37,6 +37,9 @@ constexpr double kTimeInvariance = 1e-8;
 constexpr int kSamples = 8, kHarmonics = 3;
 constexpr double kBeyond = 1e-9;
 constexpr double kStepAngle = 0.12;
+// A blade's lowest eigenvalue of (K_s, M) below -kStaticInstability max(Omega^2, 1 s^-2): a
+// statically unstable state (round-off of a free hinge's zero is far below).
+constexpr double kStaticInstability = 1e-3;
 
 const std::complex<double> kI(0, 1);
 
@@ -46,6 +49,7 @@ struct Reduction {
   std::vector<Eigen::MatrixXd> Phi;  // per blade
   std::vector<int> offset;           // of each blade in Z, then the support's
   std::vector<std::string> blade_labels;  // F1, L1, ... of the basis, by frequency
+  double lowest = 0;  // the bases' lowest eigenvalue of (K_s, M) [1/s^2]: < 0 a static instability
   std::string message;
 };
 
@@ -83,6 +87,7 @@ Reduction Reduce(const Model& model, const Eigen::VectorXd& Z, const RotorEvalua
         r.message = fmt::format("blade {}'s modes: {}", b + 1, basis.message);
         return r;
       }
+      r.lowest = bases.empty() ? basis.lambda(0) : std::min(r.lowest, basis.lambda(0));
       bases.emplace_back(&blade, basis.Phi);
       it = std::prev(bases.end());
     }
@@ -450,8 +455,25 @@ StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMet
   BladeDrive hub;
   hub.omega = omega;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(out.Z.size());
-  const RotorEvaluation e0 = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::all);
-  const Reduction red = Reduce(model, out.Z, e0, options.modes);
+  RotorEvaluation e0 = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::all);
+  Reduction red = Reduce(model, out.Z, e0, options.modes);
+  // A blade statically unstable at the state continued from the last speeds is most often
+  // another branch that Newton fell onto (an articulated blade hanging at rest: the
+  // extrapolation lands on the inverted one); the state from scratch, which starts from the
+  // rigid blade's stable hinge angles, is what `equilibrium` finds, and is taken where it is
+  // statically stable.
+  if (start && red.message.empty() && red.lowest < -kStaticInstability * std::max(omega * omega, 1.0)) {
+    const RotorStatic again = SolveRotorSteadyState(model, hub, options.equilibrium).rotor;
+    if (again.converged) {
+      RotorEvaluation e = EvaluateRotor(model, again.Z, zero, zero, hub, Jacobians::all);
+      Reduction r = Reduce(model, again.Z, e, options.modes);
+      if (r.message.empty() && r.lowest > red.lowest) {
+        out.Z = again.Z;
+        e0 = std::move(e);
+        red = std::move(r);
+      }
+    }
+  }
   out.failure = red.message.empty() ? CheckSteadyState(model, out.Z, omega, e0) : red.message;
   if (!out.failure.empty()) return out;
   const Reduced r0{ReduceMatrix(e0.M, red), ReduceMatrix(e0.D, red), ReduceMatrix(e0.K, red)};
