@@ -43,13 +43,13 @@ void WriteCampbellFile(const std::string& path, const CampbellResult& r, const C
   file.Commit();
 }
 
+}  // namespace
+
 EquilibriumOptions NewtonOptions(const AnalysisOptions& opt) {
   EquilibriumOptions e;
   e.max_iterations = opt.max_iterations;
   return e;
 }
-
-}  // namespace
 
 void Say(const AnalysisOptions& opt, const std::string& text) {
   if (opt.quiet) return;
@@ -190,15 +190,11 @@ int RunModes(const std::string& path, const AnalysisOptions& opt) {
 
 namespace rotorbeam {
 
-namespace {
-
-void Progress(const AnalysisOptions& opt, const char* what, int done, int all) {
+void ReportSpeeds(const AnalysisOptions& opt, const char* what, int done, int all) {
   if (opt.quiet || !::isatty(2)) return;
   std::cerr << "\r" << what << ": " << done << "/" << all << " speeds" << (done == all ? "\n" : "")
             << std::flush;
 }
-
-}  // namespace
 
 int RunCampbell(const std::string& path, const AnalysisOptions& opt,
                 const CampbellOptions& copt) {
@@ -230,7 +226,7 @@ int RunCampbell(Case c, const AnalysisOptions& opt, const CampbellOptions& copt)
       if (&result == &runs.front().second) warnings = WarnIfUnhealthy(c, m);
       result = SolveCampbell(
           m, omega, opt.mode_count,
-          [&](int done, int all) { Progress(opt, "campbell", done, all); },
+          [&](int done, int all) { ReportSpeeds(opt, "campbell", done, all); },
           [&] { return !ctrl_c.interrupted(); }, NewtonOptions(opt));
       if (!result.ok) {
         std::cerr << "rotorbeam: campbell failed " << result.message << "\n";

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "rotorbeam/analysis/equilibrium.h"
 #include "rotorbeam/analysis/stability.h"
 #include "rotorbeam/math/enum_names.h"
 #include "rotorbeam/mbs/case.h"
@@ -76,6 +77,13 @@ struct SimulateOptions {
 
 /// Reads a case and applies the command-line overrides.
 Case LoadCase(const std::string& path, const AnalysisOptions& opt);
+
+/// The equilibrium's Newton options of the command line (--max-iterations).
+EquilibriumOptions NewtonOptions(const AnalysisOptions& opt);
+
+/// A sweep's progress line on stderr, "what: done/all speeds", where stderr is a terminal and
+/// not --quiet.
+void ReportSpeeds(const AnalysisOptions& opt, const char* what, int done, int all);
 
 /// Console text: to stdout unless the JSON goes there, nothing with --quiet.
 void Say(const AnalysisOptions& opt, const std::string& text);

@@ -31,7 +31,7 @@ int RunSimulate(const std::string& path, const AnalysisOptions& opt, const Simul
   so.substeps = sopt.substeps;
   so.rho_inf = sopt.rho_inf;
   so.from_equilibrium = sopt.from == InitialState::equilibrium;
-  so.equilibrium.max_iterations = opt.max_iterations;
+  so.equilibrium = NewtonOptions(opt);
 
   // --model modal: the reduced model about the equilibrium (modal_model.h), built before the
   // run's clock starts; its setup time is said on the console.

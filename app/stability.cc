@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
-#include <unistd.h>
 
 #include "commands.h"
 #include "console.h"
@@ -35,7 +34,7 @@ int RunStability(const std::string& path, const AnalysisOptions& opt,
   StabilityOptions sto;
   sto.method = so.method;
   sto.modes = opt.mode_count;
-  sto.equilibrium.max_iterations = opt.max_iterations;
+  sto.equilibrium = NewtonOptions(opt);
   CheckStabilityRequest(c, model, sto);
   const std::vector<std::string> warnings = WarnIfUnhealthy(c, model);
   StabilityResult res;
@@ -43,11 +42,7 @@ int RunStability(const std::string& path, const AnalysisOptions& opt,
     const InterruptScope ctrl_c;  // the speed under way is finished, the others kept
     res = SolveStability(
         model, omega, sto,
-        [&](int done, int all) {
-          if (opt.quiet || !::isatty(2)) return;
-          std::cerr << "\rstability: " << done << "/" << all << " speeds"
-                    << (done == all ? "\n" : "") << std::flush;
-        },
+        [&](int done, int all) { ReportSpeeds(opt, "stability", done, all); },
         [&] { return !ctrl_c.interrupted(); });
   }
   for (size_t k = 0; k < res.omega.size(); ++k)
@@ -56,13 +51,7 @@ int RunStability(const std::string& path, const AnalysisOptions& opt,
                                res.omega[k], res.failure[k]);
   Say(opt, StabilityTable(res));
   const nlohmann::json json = JsonResult(ToJson(res), c, warnings);
-  if (!opt.json.empty()) {
-    if (opt.json == "-") {
-      std::cout << json.dump(2) << "\n";
-    } else {
-      WriteFileAtomically(opt.json, json.dump(2) + "\n");
-    }
-  }
+  if (!opt.json.empty()) WriteFileAtomically(opt.json, json.dump(2) + "\n");  // "-": stdout
   if (!opt.out.empty()) {
     std::filesystem::create_directories(opt.out);
     const std::string file = opt.out + "/stability.json";

@@ -114,7 +114,7 @@ int RunSweep(const std::string& path, const AnalysisOptions& opt, const SweepOpt
   request.parameter = pitch ? SweepParameter::pitch : SweepParameter::omega;
   request.values = values;
   request.mode_count = sopt.mode_count;
-  request.equilibrium.max_iterations = opt.max_iterations;
+  request.equilibrium = NewtonOptions(opt);
   // The case's pitch input, checked before anything is computed.
   const std::string input = pitch ? FindPitchInput(c).Describe() : "";
   const std::string parameter = ToString(request.parameter);

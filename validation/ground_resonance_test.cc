@@ -80,7 +80,7 @@ Multiblade RotorbeamMultiblade(const Model& model, double omega, double psi) {
   out.system = ToMultiblade(Eigen::MatrixXd(e.M), Eigen::MatrixXd(e.D), Eigen::MatrixXd(e.K),
                             model.blade_count(), model.free_dofs(), model.support_count(), psi,
                             omega);
-  out.eigenvalues = SecondOrderEigenvalues(out.system.M, out.system.D, out.system.K);
+  out.eigenvalues = SolveSecondOrderModes(out.system.M, out.system.D, out.system.K).lambda;
   return out;
 }
 
@@ -88,7 +88,7 @@ Multiblade ReferenceMultiblade(const GroundResonanceRotor& r, double omega, doub
   const GroundResonanceMatrices g = GroundResonanceEquations(r, psi, omega);
   Multiblade out;
   out.system = ToMultiblade(g.M, g.D, g.K, r.blades, 1, 2, psi, omega);
-  out.eigenvalues = SecondOrderEigenvalues(out.system.M, out.system.D, out.system.K);
+  out.eigenvalues = SolveSecondOrderModes(out.system.M, out.system.D, out.system.K).lambda;
   return out;
 }
 

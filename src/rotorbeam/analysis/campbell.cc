@@ -15,30 +15,6 @@
 namespace rotorbeam {
 namespace {
 
-double Square(double x) { return x * x; }
-
-// The equilibrium at speed k extrapolated in omega^2 (the centrifugal load's parameter) by
-// the Lagrange polynomial through the equilibria q_past of the speeds before it (the last
-// three or fewer, newest last); from the newest alone where two of them have one omega^2.
-Eigen::VectorXd PredictEquilibrium(const std::vector<double>& omega, size_t k,
-                                   const std::vector<Eigen::VectorXd>& q_past) {
-  if (q_past.empty()) return {};
-  const size_t m = q_past.size();
-  std::vector<double> w(m);
-  for (size_t i = 0; i < m; ++i) w[i] = Square(omega[k - m + i]);
-  for (size_t i = 0; i < m; ++i)
-    for (size_t j = i + 1; j < m; ++j)
-      if (w[i] == w[j]) return q_past.back();
-  Eigen::VectorXd start = Eigen::VectorXd::Zero(q_past.back().size());
-  for (size_t i = 0; i < m; ++i) {
-    double c = 1;
-    for (size_t j = 0; j < m; ++j)
-      if (j != i) c *= (Square(omega[k]) - w[j]) / (w[i] - w[j]);
-    start += c * q_past[i];
-  }
-  return start;
-}
-
 // Labels by order of frequency at the last speed (an overdamped root there, at 0 Hz, by its
 // decay rate): a branch counts in the order of every type with more than 25% of its energy
 // (so a torsion-flap mode is T1/F3), rigid or elastic.
@@ -68,12 +44,13 @@ CampbellResult SolveCampbell(const Model& rotor, const std::vector<double>& omeg
   // for (four cost 13% more per speed over the tests' and the benchmark's sweeps, with the
   // same branches). Overdamped roots come besides them (SolveModes).
   const int window = count + 2;
-  std::vector<Eigen::VectorXd> q_past;  // the equilibria at the last three speeds, newest last
+  // the equilibria at the last three speeds (speed, q), newest last
+  std::vector<std::pair<double, Eigen::VectorXd>> q_past;
   SparseMatrix K_last;                   // the last speed's tangent stiffness
   std::vector<int> last_pick;  // the mode each branch follows at the last speed
   std::vector<Eigen::VectorXcd> shapes;  // current shape of each branch
   for (size_t k = 0; k < omega.size(); ++k) {
-    const Eigen::VectorXd start = PredictEquilibrium(omega, k, q_past);
+    const Eigen::VectorXd start = ExtrapolateInOmegaSquared(q_past, omega[k]);
     EquilibriumOptions eo = equilibrium;
     eo.tangent = k ? &K_last : nullptr;
     EquilibriumResult eq = SolveEquilibrium(model, omega[k], eo, k ? &start : nullptr);
@@ -84,9 +61,9 @@ CampbellResult SolveCampbell(const Model& rotor, const std::vector<double>& omeg
     // speed is solved from the last equilibrium, whose first Newton step is the tangent
     // predictor of the branch.
     if (k && eq.converged && q_past.size() > 1) {
-      const double predicted = (start - q_past.back()).lpNorm<Eigen::Infinity>();
+      const double predicted = (start - q_past.back().second).lpNorm<Eigen::Infinity>();
       if ((eq.q - start).lpNorm<Eigen::Infinity>() > 0.5 * predicted) {
-        const EquilibriumResult again = SolveEquilibrium(model, omega[k], eo, &q_past.back());
+        const EquilibriumResult again = SolveEquilibrium(model, omega[k], eo, &q_past.back().second);
         if (again.converged) eq = again;
       }
     }
@@ -95,7 +72,7 @@ CampbellResult SolveCampbell(const Model& rotor, const std::vector<double>& omeg
       return res;
     }
     if (q_past.size() == 3) q_past.erase(q_past.begin());
-    q_past.push_back(eq.q);
+    q_past.emplace_back(omega[k], eq.q);
     ModesResult modes = SolveModes(model, eq.q, omega[k], window);
     // An unstable equilibrium after a stable one is most often another branch that Newton
     // fell onto (the stable branch is what a single speed's solve finds, from the rigid
@@ -103,13 +80,13 @@ CampbellResult SolveCampbell(const Model& rotor, const std::vector<double>& omeg
     // then from the rigid blade, and the first stable one is taken. Where none is, the
     // branch itself has lost its stability, which the sweep reports.
     if (k && modes.ok && !modes.stable && res.instability.back().empty()) {
-      const Eigen::VectorXd* last = &q_past[q_past.size() - 2];
+      const Eigen::VectorXd* last = &q_past[q_past.size() - 2].second;
       for (const Eigen::VectorXd* from : {last, static_cast<const Eigen::VectorXd*>(nullptr)}) {
         const EquilibriumResult other = SolveEquilibrium(model, omega[k], eo, from);
         if (!other.converged) continue;
         ModesResult other_modes = SolveModes(model, other.q, omega[k], window);
         if (other_modes.ok && other_modes.stable) {
-          q_past.back() = other.q;
+          q_past.back().second = other.q;
           modes = std::move(other_modes);
           break;
         }

@@ -355,6 +355,25 @@ EquilibriumResult SolveEquilibrium(const Model& model, double omega,
   return res;
 }
 
+Eigen::VectorXd ExtrapolateInOmegaSquared(
+    const std::vector<std::pair<double, Eigen::VectorXd>>& past, double omega) {
+  if (past.empty()) return {};
+  const size_t m = past.size();
+  std::vector<double> w(m);
+  for (size_t i = 0; i < m; ++i) w[i] = past[i].first * past[i].first;
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = i + 1; j < m; ++j)
+      if (w[i] == w[j]) return past.back().second;
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(past.back().second.size());
+  for (size_t i = 0; i < m; ++i) {
+    double c = 1;
+    for (size_t j = 0; j < m; ++j)
+      if (j != i) c *= (omega * omega - w[j]) / (w[i] - w[j]);
+    start += c * past[i].second;
+  }
+  return start;
+}
+
 std::vector<EquilibriumResult> SolveRotorEquilibrium(const Model& model, double omega,
                                                      const EquilibriumOptions& options) {
   std::vector<EquilibriumResult> out;

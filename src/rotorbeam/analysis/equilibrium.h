@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotorbeam/mbs/model.h"
@@ -47,6 +48,13 @@ std::string CheckBeamValidity(const Model& model, const Eigen::VectorXd& q);
 EquilibriumResult SolveEquilibrium(const Model& model, double omega,
                                    const EquilibriumOptions& options = {},
                                    const Eigen::VectorXd* start = nullptr);
+
+/// The state at speed omega extrapolated in omega^2 (the centrifugal load's parameter) by the
+/// Lagrange polynomial through the states solved at the speeds before it, `past` (speed, state),
+/// newest last; the newest alone where two of them share one omega^2; empty without any. A
+/// sweep's start of each speed (campbell, stability).
+Eigen::VectorXd ExtrapolateInOmegaSquared(
+    const std::vector<std::pair<double, Eigen::VectorXd>>& past, double omega);
 
 /// Every blade's equilibrium (each at its azimuth; they differ where gravity has a component
 /// in the rotor plane). Stops at the first blade that does not converge (the last entry).

@@ -73,7 +73,6 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
                            const std::function<Eigen::MatrixXd(double)>& observe,
                            const Eigen::VectorXd& weights) {
   FloquetResult out;
-  out.steps = steps;
   const int n = static_cast<int>(system.M.C[0].rows());
   const double T = 2 * std::numbers::pi / system.omega, h = T / steps;
   // The three Gauss points of the step (Blanes, Casas and Ros 2000: the sixth-order Magnus
@@ -102,40 +101,28 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
     const Eigen::MatrixXd Om = a1 + a3 / 12 + (1.0 / 240) * bracket(-20 * a1 - a3 + C1, a2 + C2);
     Y[k + 1] = Om.exp() * Y[k];
   }
-  // Liouville's formula, det Phi(T) = exp(int_0^T tr A dt): an integration that the
-  // stiffest modes spoil (h times their frequency far above 1, where they couple with the
-  // periodic terms) breaks it. The determinant is resolved where the LU's pivots span less
-  // than kPivotRange (a mode that decays by more leaves it to round-off: then unchecked).
-  double log_det = 0, smallest = 1e300, biggest = 0;
-  if (Y[steps].allFinite()) {
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Y[steps]);
-    for (int i = 0; i < 2 * n; ++i) {
-      const double u = std::abs(lu.matrixLU()(i, i));
-      log_det += std::log(u);
-      smallest = std::min(smallest, u);
-      biggest = std::max(biggest, u);
-    }
-  }
-  const bool resolved = smallest >= kPivotRange * biggest;
-  out.liouville = resolved ? std::abs(log_det - trace) : std::nan("");
+  const std::string remedy = fmt::format(
+      "fewer modes per blade (their highest frequencies times the step of {} per revolution "
+      "are too large)",
+      steps);
   if (!Y[steps].allFinite()) {
-    out.message = fmt::format("the monodromy matrix is not finite: fewer modes per blade (their "
-                              "highest frequencies times the step of {} per revolution are too "
-                              "large)",
-                              steps);
+    out.message = "the monodromy matrix is not finite: " + remedy;
     return out;
   }
-  if (resolved && !(out.liouville <= kLiouville * (1 + std::abs(trace)))) {
+  // Liouville's formula, det Phi(T) = exp(int_0^T tr A dt): an integration that the
+  // stiffest modes spoil breaks it. The determinant is resolved where the LU's pivots span
+  // less than kPivotRange (a mode that decays by more leaves it to round-off: then unchecked).
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Y[steps]);
+  const Eigen::VectorXd pivots = lu.matrixLU().diagonal().cwiseAbs();
+  const double log_det = pivots.array().log().sum();
+  if (pivots.minCoeff() >= kPivotRange * pivots.maxCoeff() &&
+      !(std::abs(log_det - trace) <= kLiouville * (1 + std::abs(trace)))) {
     out.message = fmt::format(
         "the monodromy matrix is not accurate (ln det Phi(T) = {:.6g} against Liouville's "
-        "int tr A dt = {:.6g}): fewer modes per blade (their highest frequencies times the "
-        "step of {} per revolution are too large)",
-        log_det, trace, steps);
+        "int tr A dt = {:.6g}): {}",
+        log_det, trace, remedy);
     return out;
   }
-  Eigen::VectorXd scale(2 * n);  // y = diag(scale) (x, x')
-  scale << w, Eigen::VectorXd::Ones(n);
-  out.monodromy = scale.cwiseInverse().asDiagonal() * Y[steps] * scale.asDiagonal();
   const Eigen::EigenSolver<Eigen::MatrixXd> es(Y[steps]);
   if (es.info() != Eigen::Success) {
     out.message = "the eigen-solution of the monodromy matrix failed";
@@ -157,7 +144,7 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
   constexpr double kDpsi = 1e-5;
   const Eigen::MatrixXd O0 = observe(0.0);
   const Eigen::MatrixXd O0_psi = (observe(kDpsi) - observe(-kDpsi)) / (2 * kDpsi);
-  std::vector<int> order;  // harmonics 0, 1, -1, 2, -2, ...: a tie goes to the positive one
+  std::vector<int> order;  // offsets d = 0, 1, -1, 2, -2, ...: a tie goes to the positive one
   order.push_back(0);
   for (int hh = 1; hh <= H; ++hh) order.insert(order.end(), {hh, -hh});
   Eigen::MatrixXcd twiddle(2 * H + 1, steps);  // exp(-i h psi_k), h = -H ... H
@@ -236,8 +223,7 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
       }
       const Eigen::VectorXcd u = U * best_vectors.col(U.cols() - 1);
       FloquetExponent e;
-      e.harmonic = g + best_h;
-      e.lambda = lambda0 + i * (e.harmonic * system.omega);
+      e.lambda = lambda0 + i * ((g + best_h) * system.omega);
       e.content = F[best_h + H] * u;
       out.exponents.push_back(std::move(e));
       U = U * best_vectors.leftCols(U.cols() - 1);  // Gu-orthogonal to u

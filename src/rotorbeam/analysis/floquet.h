@@ -45,30 +45,27 @@ struct PeriodicSystem {
 
 struct FloquetExponent {
   std::complex<double> lambda;  ///< eq. (2), the harmonic h included [1/s]
-  int harmonic = 0;             ///< h
   /// The periodic part's harmonic h in the observed coordinates (its coordinates' part): the
   /// mode's shape at its frequency.
   Eigen::VectorXcd content;
 };
 
+/// Not ok, `message` says why, where the monodromy matrix is not finite or breaks Liouville's
+/// formula, ln det Phi(T) = int_0^T tr A dt, by more than 1e-6 (1 + |int tr A dt|) (checked
+/// where the determinant is resolved: the LU's pivots within 1e10 of each other): stiff modes
+/// coupled with the periodic terms, h times their frequency far above 1, spoil the
+/// integration.
 struct FloquetResult {
   bool ok = false;
   std::string message;
-  Eigen::MatrixXd monodromy;  ///< Phi(T), 2n x 2n
   /// Those of the 2n whose multipliers are resolved: |mu| >= 1e-8 max |mu|. A mode that
   /// decays more over one revolution (Re lambda < -18.4 / T) has a multiplier that the
   /// eigen-solution's round-off (1e-16 max |mu|) blurs; it is left out and counted.
   std::vector<FloquetExponent> exponents;
   int unresolved = 0;
-  int steps = 0;  ///< of the integration over one revolution
-  /// |ln det Phi(T) - int_0^T tr A dt|: Liouville's formula's defect, the integration's check
-  /// (above 1e-6 (1 + |int tr A dt|) the result is refused: not ok, `message` says why); NaN
-  /// where the determinant is not resolved (the LU's pivots span more than 1e10: a fast
-  /// decaying mode), as is a monodromy matrix that is not finite.
-  double liouville = 0;
 };
 
-/// The monodromy matrix of eq. (1) by the sixth-order Magnus integrator (three Gauss points
+/// The exponents from the monodromy matrix of eq. (1) by the sixth-order Magnus integrator (three Gauss points
 /// and three commutators per step, Blanes, Casas and Ros 2000; the step's exponential exact
 /// for constant coefficients) in the balanced state (CoordinateRates), over `steps` equal
 /// steps; the exponents' harmonics from the periodic parts p_k sampled at the steps and seen

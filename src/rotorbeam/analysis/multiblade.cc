@@ -54,20 +54,6 @@ MultibladeSystem ToMultiblade(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D
   return q;
 }
 
-Eigen::VectorXcd SecondOrderEigenvalues(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
-                                        const Eigen::MatrixXd& K) {
-  // The first-order form x' = A x, x = (q, q'), A = [0 I; -M^-1 K  -M^-1 D], through its
-  // inverse A^-1 = [-K^-1 D  -K^-1 M; I 0], whose eigenvalues are 1/lambda: the lowest modes
-  // come out accurate relative to themselves however stiff the highest are.
-  const int n = static_cast<int>(M.rows());
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  B.topLeftCorner(n, n) = -lu.solve(D);
-  B.topRightCorner(n, n) = -lu.solve(M);
-  B.bottomLeftCorner(n, n).setIdentity();
-  return Eigen::EigenSolver<Eigen::MatrixXd>(B, false).eigenvalues().cwiseInverse();
-}
-
 Eigen::VectorXd CoordinateRates(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K) {
   const Eigen::Index n = M.rows();
   Eigen::VectorXd w(n);

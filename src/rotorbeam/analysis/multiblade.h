@@ -45,11 +45,6 @@ MultibladeSystem ToMultiblade(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D
                               const Eigen::MatrixXd& K, int blades, int per_blade, int support,
                               double psi, double omega);
 
-/// The eigenvalues of M x'' + D x' + K x = 0 (dense; K invertible: no free rigid-body
-/// motion), from its first-order form.
-Eigen::VectorXcd SecondOrderEigenvalues(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
-                                        const Eigen::MatrixXd& K);
-
 /// The rates w_i = sqrt(K_ii / M_ii) of the coordinates [1/s] (where K_ii <= 0, as a free
 /// hinge's at rest, the smallest of the others): the scaling y = (W x, x') of the first-order
 /// state that balances it, y' = [0 W; -M^-1 K W^-1  -M^-1 D] y, every entry of the size of

@@ -1,10 +1,10 @@
 #include "rotorbeam/analysis/rotor_system.h"
 
 #include <Eigen/Dense>
-#include <Eigen/SparseLU>
 #include <fmt/format.h>
 #include <memory>
 
+#include "rotorbeam/analysis/bordered_band_lu.h"
 #include "rotorbeam/mbs/input_error.h"
 
 namespace rotorbeam {
@@ -31,8 +31,9 @@ void ScatterBlade(const Model& model, int blade, const SparseMatrix& A, Triplets
 }
 
 // The rotor's stiffness K (on the unknowns: every blade coordinate and the support directions
-// `held`) solved by its structure: each blade's diagonal block K_bb factorized alone (sparse
-// LU of a banded block with its hinge border), the support's rows and columns by their Schur
+// `held`) solved by its structure: each blade's diagonal block K_bb factorized alone (its band
+// with the hinge border, as the blade's equilibrium factorizes it: BorderedBandLU), the
+// support's rows and columns by their Schur
 // complement S = K_ss - sum_b K_sb K_bb^-1 K_bs (dense, n_s x n_s). The blades couple only
 // through the support, so the cost is the blades' own, linear in the blades and elements.
 class RotorStiffnessLU {
@@ -49,8 +50,9 @@ class RotorStiffnessLU {
       Blade& bl = *blades_.emplace_back(std::make_unique<Blade>());
       bl.o = BladeOffset(model, b);
       bl.n = model.BladeModel(b).free_dofs();
-      bl.lu.compute(SparseMatrix(K.block(bl.o, bl.o, bl.n, bl.n)));
-      if (bl.lu.info() != Eigen::Success) return false;
+      if (!bl.lu.Factorize(SparseMatrix(K.block(bl.o, bl.o, bl.n, bl.n)),
+                           model.BladeModel(b).hinge_count()))
+        return false;
       Eigen::MatrixXd K_bs(bl.n, nh);
       bl.K_sb.resize(nh, bl.n);
       for (int j = 0; j < nh; ++j) {
@@ -59,7 +61,8 @@ class RotorStiffnessLU {
           bl.K_sb(j, i) = K.coeff(os_ + held[j], bl.o + i);
         }
       }
-      bl.X = nh > 0 ? Eigen::MatrixXd(bl.lu.solve(K_bs)) : Eigen::MatrixXd(bl.n, 0);
+      bl.X = K_bs;
+      for (int j = 0; j < nh; ++j) bl.lu.SolveInPlace(bl.X.col(j));
       S -= bl.K_sb * bl.X;
     }
     schur_.compute(S);
@@ -75,7 +78,7 @@ class RotorStiffnessLU {
     std::vector<Eigen::VectorXd> y(blades_.size());
     for (size_t b = 0; b < blades_.size(); ++b) {
       const Blade& bl = *blades_[b];
-      y[b] = bl.lu.solve(r.segment(bl.o, bl.n));
+      y[b] = bl.lu.Solve(r.segment(bl.o, bl.n));
       rs -= bl.K_sb * y[b];
     }
     const Eigen::VectorXd xs = nh > 0 ? Eigen::VectorXd(schur_.solve(rs)) : Eigen::VectorXd();
@@ -91,10 +94,10 @@ class RotorStiffnessLU {
  private:
   struct Blade {
     int o = 0, n = 0;
-    Eigen::SparseLU<SparseMatrix> lu;
+    BorderedBandLU lu;
     Eigen::MatrixXd K_sb, X;  // X = K_bb^-1 K_bs
   };
-  std::vector<std::unique_ptr<Blade>> blades_;  // SparseLU does not move
+  std::vector<std::unique_ptr<Blade>> blades_;  // the factorizations do not move
   std::vector<int> held_;
   int os_ = 0;
   Eigen::PartialPivLU<Eigen::MatrixXd> schur_;

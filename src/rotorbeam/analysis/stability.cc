@@ -43,6 +43,16 @@ constexpr double kStaticInstability = 1e-3;
 
 const std::complex<double> kI(0, 1);
 
+// The rotor's equations at rest in the hub frame (Z' = Z'' = 0) at speed omega, hub angle psi.
+RotorEvaluation EvaluateAtRest(const Model& model, const Eigen::VectorXd& Z, double omega,
+                               double psi, Jacobians jacobians) {
+  BladeDrive hub;
+  hub.omega = omega;
+  hub.azimuth = psi;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(Z.size());
+  return EvaluateRotor(model, Z, zero, zero, hub, jacobians);
+}
+
 // The reduction X -> Z, Z = P X, P = diag(Phi_1, ..., Phi_N, I), and the labels of blade 1's
 // modes.
 struct Reduction {
@@ -109,35 +119,37 @@ struct Reduced {
 };
 Reduced EvaluateReduced(const Model& model, const Eigen::VectorXd& Z, double omega, double psi,
                         const Reduction& P) {
-  BladeDrive hub;
-  hub.omega = omega;
-  hub.azimuth = psi;
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(Z.size());
-  const RotorEvaluation e = EvaluateRotor(model, Z, zero, zero, hub, Jacobians::all);
+  const RotorEvaluation e = EvaluateAtRest(model, Z, omega, psi, Jacobians::all);
   return {ReduceMatrix(e.M, P), ReduceMatrix(e.D, P), ReduceMatrix(e.K, P)};
 }
 
 // Candidate labels of the rotor's modes and each one's share of a mode's content c (in the
-// multiblade coordinates Q of the reduced rotor) at the frequency omega_f [rad/s]:
-// collective and differential coordinates weigh N, cyclic ones N / 2 (the sum over the
-// blades of cos^2), the support's its mass. A cyclic pair of order o (q_oc, q_os) is split
-// into its whirl forward in the non-rotating frame, |a_c + i a_s|^2, and backward: forward
-// at omega_f > o Omega is the progressing mode (omega_R + o Omega), forward below it and
-// backward the regressing one (|omega_R - o Omega|).
+// multiblade coordinates Q of the reduced rotor, MultibladeCoordinateOf's blocks of m) at the
+// frequency omega_f [rad/s]: collective and differential coordinates weigh N, cyclic ones N / 2
+// (the sum over the blades of cos^2), the support's its mass. A cyclic pair of order o (q_oc,
+// q_os) is split into its whirl forward in the non-rotating frame, |a_c + i a_s|^2, and
+// backward: forward at omega_f > o Omega is the progressing mode (omega_R + o Omega), forward
+// below it and backward the regressing one (|omega_R - o Omega|). Per blade mode the
+// candidates follow the blocks: collective, then progressing and regressing of each order,
+// then differential.
 class Labeller {
  public:
   Labeller(const Model& model, int m, const std::vector<std::string>& blade_labels,
            const Eigen::VectorXd& support_mass, double omega)
       : N_(model.blade_count()), m_(m), omega_(omega), support_mass_(support_mass) {
-    const int pairs = (N_ - 1) / 2;
     for (int j = 0; j < m; ++j) {
-      labels_.push_back(blade_labels[j] + " collective");
-      for (int o = 1; o <= pairs; ++o) {
-        const std::string order = o > 1 ? fmt::format(" {}", o) : "";
-        labels_.push_back(blade_labels[j] + " progressing" + order);
-        labels_.push_back(blade_labels[j] + " regressing" + order);
+      for (int beta = 0; beta < N_; ++beta) {
+        const MultibladeCoordinate c = MultibladeCoordinateOf(N_, beta);
+        if (c.order == 0) {
+          labels_.push_back(blade_labels[j] + " collective");
+        } else if (Differential(c)) {
+          labels_.push_back(blade_labels[j] + " differential");
+        } else if (!c.sine) {
+          const std::string order = c.order > 1 ? fmt::format(" {}", c.order) : "";
+          labels_.push_back(blade_labels[j] + " progressing" + order);
+          labels_.push_back(blade_labels[j] + " regressing" + order);
+        }
       }
-      if (N_ % 2 == 0 && N_ > 1) labels_.push_back(blade_labels[j] + " differential");
     }
     for (const SupportAxisSpec& s : model.support)
       labels_.push_back(fmt::format("support {}", NameOf(s.direction)));
@@ -149,30 +161,29 @@ class Labeller {
   // The weights of Q's coordinates for the content w_i |c_i|^2 (Floquet's resolution).
   Eigen::VectorXd Weights() const {
     Eigen::VectorXd w(N_ * m_ + support_mass_.size());
-    for (int beta = 0; beta < N_; ++beta) {
-      const MultibladeCoordinate c = MultibladeCoordinateOf(N_, beta);
-      const double weight = c.order == 0 || 2 * c.order == N_ ? N_ : 0.5 * N_;
-      w.segment(beta * m_, m_).setConstant(weight);
-    }
+    for (int beta = 0; beta < N_; ++beta)
+      w.segment(beta * m_, m_).setConstant(Weight(MultibladeCoordinateOf(N_, beta)));
     w.tail(support_mass_.size()) = support_mass_;
     return w;
   }
 
   Eigen::VectorXd Shares(const Eigen::VectorXcd& c, double omega_f) const {
     Eigen::VectorXd s = Eigen::VectorXd::Zero(count());
-    const int pairs = (N_ - 1) / 2;
     int k = 0;
     for (int j = 0; j < m_; ++j) {
-      s(k++) = N_ * std::norm(c(j));
-      for (int o = 1; o <= pairs; ++o) {
-        const std::complex<double> a_c = c((2 * o - 1) * m_ + j), a_s = c(2 * o * m_ + j);
-        const double forward = 0.25 * N_ * std::norm(a_c + kI * a_s);
-        const double backward = 0.25 * N_ * std::norm(a_c - kI * a_s);
-        const bool progressing = omega_f > o * omega_;
-        s(k++) = progressing ? forward : 0.0;
-        s(k++) = progressing ? backward : forward + backward;
+      for (int beta = 0; beta < N_; ++beta) {
+        const MultibladeCoordinate q = MultibladeCoordinateOf(N_, beta);
+        if (q.order == 0 || Differential(q)) {
+          s(k++) = Weight(q) * std::norm(c(beta * m_ + j));
+        } else if (!q.sine) {  // the pair (cos, sin) of blocks beta, beta + 1
+          const std::complex<double> a_c = c(beta * m_ + j), a_s = c((beta + 1) * m_ + j);
+          const double forward = 0.5 * Weight(q) * std::norm(a_c + kI * a_s);
+          const double backward = 0.5 * Weight(q) * std::norm(a_c - kI * a_s);
+          const bool progressing = omega_f > q.order * omega_;
+          s(k++) = progressing ? forward : 0.0;
+          s(k++) = progressing ? backward : forward + backward;
+        }
       }
-      if (N_ % 2 == 0 && N_ > 1) s(k++) = N_ * std::norm(c((N_ - 1) * m_ + j));
     }
     for (Eigen::Index d = 0; d < support_mass_.size(); ++d)
       s(k++) = support_mass_(d) * std::norm(c(N_ * m_ + d));
@@ -181,6 +192,12 @@ class Labeller {
   }
 
  private:
+  bool Differential(const MultibladeCoordinate& c) const { return c.order > 0 && 2 * c.order == N_; }
+  // sum over the blades of the coordinate's function squared
+  double Weight(const MultibladeCoordinate& c) const {
+    return c.order == 0 || Differential(c) ? N_ : 0.5 * N_;
+  }
+
   int N_, m_;
   double omega_;
   Eigen::VectorXd support_mass_;
@@ -243,9 +260,9 @@ std::vector<RotorMode> LabelRoots(const std::vector<Root>& roots, const Labeller
   return modes;
 }
 
-// The steady state at omega: from `start` where it converges, else from scratch.
+// The steady state at omega: from `start` where it converges (*continued), else from scratch.
 std::string SolveSteadyState(const Model& model, double omega, const StabilityOptions& options,
-                             const Eigen::VectorXd* start, Eigen::VectorXd* Z) {
+                             const Eigen::VectorXd* start, Eigen::VectorXd* Z, bool* continued) {
   BladeDrive hub;
   hub.omega = omega;
   RotorStatic st;
@@ -257,34 +274,13 @@ std::string SolveSteadyState(const Model& model, double omega, const StabilityOp
         st.converged = false;
     }
   }
+  *continued = st.converged;
   if (!st.converged) {
     st = SolveRotorSteadyState(model, hub, options.equilibrium).rotor;
     if (!st.converged) return "no steady state: " + st.message;
   }
   *Z = st.Z;
   return {};
-}
-
-// The steady state at omega extrapolated in omega^2 (the centrifugal load's parameter) by the
-// Lagrange polynomial through the solved ones (newest last); the newest alone where two share
-// one omega^2.
-Eigen::VectorXd Extrapolate(const std::vector<std::pair<double, Eigen::VectorXd>>& solved,
-                            double omega) {
-  if (solved.empty()) return {};
-  const size_t m = solved.size();
-  for (size_t i = 0; i < m; ++i)
-    for (size_t j = i + 1; j < m; ++j)
-      if (solved[i].first == solved[j].first) return solved.back().second;
-  Eigen::VectorXd Z = Eigen::VectorXd::Zero(solved.back().second.size());
-  const double w = omega * omega;
-  for (size_t i = 0; i < m; ++i) {
-    double c = 1;
-    const double wi = solved[i].first * solved[i].first;
-    for (size_t j = 0; j < m; ++j)
-      if (j != i) c *= (w - solved[j].first * solved[j].first) / (wi - solved[j].first * solved[j].first);
-    Z += c * solved[i].second;
-  }
-  return Z;
 }
 
 }  // namespace
@@ -349,11 +345,7 @@ namespace {
 // turning at 1/rev). A failure, or empty.
 std::string CheckSteadyState(const Model& model, const Eigen::VectorXd& Z, double omega,
                              const RotorEvaluation& e0) {
-  BladeDrive hub;
-  hub.omega = omega;
-  hub.azimuth = kCheckAzimuth;
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(Z.size());
-  const RotorEvaluation e = EvaluateRotor(model, Z, zero, zero, hub, Jacobians::none);
+  const RotorEvaluation e = EvaluateAtRest(model, Z, omega, kCheckAzimuth, Jacobians::none);
   const double size = std::max(Z.lpNorm<Eigen::Infinity>(), model.axis_length);
   const Eigen::VectorXd k = e0.K.diagonal().cwiseAbs(), mass = e0.M.diagonal().cwiseAbs();
   double away = 0;
@@ -398,7 +390,7 @@ std::string MultibladeRoots(const Model& model, const Eigen::VectorXd& Z, double
 // angles). A failure, or empty.
 std::string FloquetRoots(const Model& model, const Eigen::VectorXd& Z, double omega,
                          const Reduction& red, const Reduced& r0, const Labeller& labeller,
-                         int min_steps, std::vector<Root>* roots, StabilityAtSpeed* out) {
+                         int min_steps, std::vector<Root>* roots, int* unresolved) {
   const int N = model.blade_count(), m = static_cast<int>(red.Phi[0].cols()),
             ns = model.support_count();
   std::vector<Eigen::MatrixXd> Ms, Ds, Ks;
@@ -431,15 +423,15 @@ std::string FloquetRoots(const Model& model, const Eigen::VectorXd& Z, double om
     if (r0.K(i, i) > 0) w_s = std::max(w_s, std::sqrt(r0.K(i, i) / r0.M(i, i)));
   }
   const double revolution = 2 * std::numbers::pi / omega;
-  out->floquet_steps =
+  const int steps =
       std::max(min_steps, 8 * static_cast<int>(std::ceil(revolution * w_s / (8 * kStepAngle))));
   const FloquetResult f = SolveFloquet(
-      sys, out->floquet_steps,
+      sys, steps,
       [&](double psi) -> Eigen::MatrixXd { return MakeMultibladeTransform(N, m, ns, psi).T.inverse(); },
       labeller.Weights());
   if (!f.ok) return "Floquet analysis: " + f.message;
   for (const FloquetExponent& x : f.exponents) roots->push_back({x.lambda, x.content});
-  out->unresolved = f.unresolved;
+  *unresolved = f.unresolved;
   return {};
 }
 
@@ -450,22 +442,23 @@ StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMet
                                   bool check_invariance) {
   StabilityAtSpeed out;
   out.omega = omega;
-  out.failure = SolveSteadyState(model, omega, options, start, &out.Z);
+  bool continued = false;
+  out.failure = SolveSteadyState(model, omega, options, start, &out.Z, &continued);
   if (!out.failure.empty()) return out;
-  BladeDrive hub;
-  hub.omega = omega;
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(out.Z.size());
-  RotorEvaluation e0 = EvaluateRotor(model, out.Z, zero, zero, hub, Jacobians::all);
+  RotorEvaluation e0 = EvaluateAtRest(model, out.Z, omega, 0.0, Jacobians::all);
   Reduction red = Reduce(model, out.Z, e0, options.modes);
   // A blade statically unstable at the state continued from the last speeds is most often
   // another branch that Newton fell onto (an articulated blade hanging at rest: the
   // extrapolation lands on the inverted one); the state from scratch, which starts from the
   // rigid blade's stable hinge angles, is what `equilibrium` finds, and is taken where it is
   // statically stable.
-  if (start && red.message.empty() && red.lowest < -kStaticInstability * std::max(omega * omega, 1.0)) {
+  if (continued && red.message.empty() &&
+      red.lowest < -kStaticInstability * std::max(omega * omega, 1.0)) {
+    BladeDrive hub;
+    hub.omega = omega;
     const RotorStatic again = SolveRotorSteadyState(model, hub, options.equilibrium).rotor;
     if (again.converged) {
-      RotorEvaluation e = EvaluateRotor(model, again.Z, zero, zero, hub, Jacobians::all);
+      RotorEvaluation e = EvaluateAtRest(model, again.Z, omega, 0.0, Jacobians::all);
       Reduction r = Reduce(model, again.Z, e, options.modes);
       if (r.message.empty() && r.lowest > red.lowest) {
         out.Z = again.Z;
@@ -484,7 +477,7 @@ StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMet
                     ? MultibladeRoots(model, out.Z, omega, red, r0,
                                       check_invariance && method == StabilityMethod::mbc, &roots)
                     : FloquetRoots(model, out.Z, omega, red, r0, labeller, options.floquet_steps,
-                                   &roots, &out);
+                                   &roots, &out.unresolved);
   if (out.failure.empty()) out.modes = LabelRoots(roots, labeller);
   return out;
 }
@@ -500,7 +493,7 @@ StabilityResult SolveStability(const Model& model, const std::vector<double>& om
   std::vector<std::pair<double, Eigen::VectorXd>> solved;  // the last three (omega, Z)
   bool checked = false;  // the multiblade system's time invariance, at a speed above rest
   for (size_t k = 0; k < omega.size(); ++k) {
-    const Eigen::VectorXd start = Extrapolate(solved, omega[k]);
+    const Eigen::VectorXd start = ExtrapolateInOmegaSquared(solved, omega[k]);
     speeds.push_back(SolveStabilityAt(model, omega[k], res.method, options,
                                       start.size() ? &start : nullptr, !checked));
     checked = checked || (speeds.back().failure.empty() && omega[k] > 0);

@@ -76,7 +76,6 @@ struct StabilityAtSpeed {
   double omega = 0;
   std::vector<RotorMode> modes;  ///< by frequency, then decay rate
   Eigen::VectorXd Z;             ///< the steady state (rotor_system.h)
-  int floquet_steps = 0;         ///< Floquet's steps per revolution (0: multiblade)
   /// Floquet: roots left out, decaying too fast to resolve (FloquetResult::unresolved).
   int unresolved = 0;
 };

@@ -61,10 +61,10 @@ TEST(Multiblade, CoordinatesOfFourBladesAreCollectiveCyclicAndDifferential) {
 }
 
 // Two uncoupled damped oscillators, m x'' + c x' + k x = 0: roots -c/2m +- i sqrt(k/m - (c/2m)^2).
-TEST(Multiblade, SecondOrderEigenvaluesAreTheOscillatorsRoots) {
+TEST(Multiblade, SecondOrderModesAreTheOscillatorsRoots) {
   Eigen::MatrixXd M = Eigen::Vector2d(2.0, 1e-3).asDiagonal(), D = Eigen::Vector2d(0.4, 0.0).asDiagonal(),
                   K = Eigen::Vector2d(50.0, 1e9).asDiagonal();
-  const Eigen::VectorXcd l = SecondOrderEigenvalues(M, D, K);
+  const Eigen::VectorXcd l = SolveSecondOrderModes(M, D, K).lambda;
   const std::complex<double> low(-0.1, std::sqrt(25.0 - 0.01)), high(0, std::sqrt(1e12));
   int found = 0;
   for (const std::complex<double>& x : l) {
