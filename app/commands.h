@@ -47,6 +47,7 @@ struct SweepOptions {
 struct StabilityCommandOptions {
   std::string omega_range;  ///< --omega-range START:STOP:COUNT [rad/s]
   StabilityMethod method = StabilityMethod::automatic;  ///< --method
+  int threads = 0;  ///< --threads (0: every available core)
 };
 
 /// `simulate --from`: where the time integration starts.

@@ -161,6 +161,11 @@ int main(int argc, char** argv) {
                                     opt.mode_count))
       ->type_name("N")
       ->check(Within(1, 500));
+  stability->add_option("--threads", stopt.threads,
+                        "Floquet: speeds solved at once, 1 to 256 (default: the cores "
+                        "available); the results do not depend on it")
+      ->type_name("N")
+      ->check(Within(1, 256));
 
   std::string bmi_path, bmodes_output;
   rotorbeam::SimulateOptions sopt;

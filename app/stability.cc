@@ -34,6 +34,7 @@ int RunStability(const std::string& path, const AnalysisOptions& opt,
   StabilityOptions sto;
   sto.method = so.method;
   sto.modes = opt.mode_count;
+  sto.threads = so.threads;
   sto.equilibrium = NewtonOptions(opt);
   CheckStabilityRequest(c, model, sto);
   const std::vector<std::string> warnings = WarnIfUnhealthy(c, model);

@@ -364,7 +364,8 @@ rotorbeam::Model GroundResonanceRotor(int blades, int elements, bool dissimilar)
 
 // `rotorbeam stability` of that rotor over 10 speeds from 10 to 30 rad/s, M modes per blade:
 // multiblade coordinates (F 0, identical blades) or Floquet theory (F 1, blade B's damper
-// off). Time per iteration / 10 is the cost of a speed; items/s the speeds per second.
+// off), Floquet's speeds on T threads. Wall time per iteration / 10 is the cost of a speed;
+// items/s the speeds per second.
 void BM_Stability(benchmark::State& state) {
   const bool floquet = state.range(0) == 1;
   const rotorbeam::Model model = GroundResonanceRotor(static_cast<int>(state.range(1)),
@@ -372,6 +373,7 @@ void BM_Stability(benchmark::State& state) {
   rotorbeam::StabilityOptions o;
   o.method = floquet ? rotorbeam::StabilityMethod::floquet : rotorbeam::StabilityMethod::mbc;
   o.modes = static_cast<int>(state.range(3));
+  o.threads = static_cast<int>(state.range(4));
   std::vector<double> omega;
   for (int k = 0; k < 10; ++k) omega.push_back(10.0 + 20.0 * k / 9);
   for (auto _ : state) {
@@ -385,15 +387,17 @@ void BM_Stability(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(omega.size()));
 }
 BENCHMARK(BM_Stability)
-    ->Args({0, 4, 20, 10})
-    ->Args({0, 4, 20, 5})
-    ->Args({0, 4, 40, 10})
-    ->Args({0, 8, 20, 10})
-    ->Args({1, 4, 20, 10})
-    ->Args({1, 4, 20, 5})
-    ->Args({1, 4, 40, 10})
-    ->Args({1, 3, 20, 10})
-    ->ArgNames({"F", "B", "N", "M"})
+    ->Args({0, 4, 20, 10, 1})
+    ->Args({0, 4, 20, 5, 1})
+    ->Args({0, 4, 40, 10, 1})
+    ->Args({0, 8, 20, 10, 1})
+    ->Args({1, 4, 20, 10, 1})
+    ->Args({1, 4, 20, 10, 2})
+    ->Args({1, 4, 20, 5, 1})
+    ->Args({1, 4, 40, 10, 1})
+    ->Args({1, 3, 20, 10, 1})
+    ->ArgNames({"F", "B", "N", "M", "T"})
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

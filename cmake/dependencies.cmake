@@ -5,6 +5,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spectra REQUIRED)
+find_package(Threads REQUIRED)
 # SHA-256 of the input files in results (io/provenance.h): Nettle (Debian's nettle-dev), a
 # small library that needs no initialisation (OpenSSL's libcrypto takes 1.5 ms to load and
 # to set up its providers on the first digest, a fifth of `rotorbeam check`).

@@ -363,11 +363,20 @@ import json, sys
 j = json.load(open(sys.argv[1]))
 assert j['method'] == 'floquet' and len(j['unstable']) == 1 and j['unstable'][0]['max_real_part'] > 0.1, j['unstable']
 " "$work/st_off.json" || fail "stability, one damper off: JSON"
+  # Floquet's speeds solved at once or in turn: the same modes
+  if expect_exit 0 "stability --threads 1" "$exe" stability "$work/gr_off.yaml" \
+      --omega-range 20:30:3 --modes 2 --threads 1 --json "$work/st_off1.json" --quiet; then
+    python3 -c "
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+assert a['modes'] == b['modes'] and a['unstable'] == b['unstable']
+" "$work/st_off.json" "$work/st_off1.json" || fail "stability --threads 1: other modes than on every core"
+  fi
 fi
 # Bad requests: exit 2 naming the option or key; a speed without a steady state fails alone
 # (exit 1, the others kept in the JSON).
 for args in "--method mbc:--method" "--omega-range 30:10:5:--omega-range" \
-            "--omega-range 10:10:3:--omega-range" "--modes 300:--modes"; do
+            "--omega-range 10:10:3:--omega-range" "--modes 300:--modes" "--threads 0:--threads"; do
   option=${args##*:}
   # shellcheck disable=SC2086
   if expect_exit 2 "stability ${args%:*}" "$exe" stability "$work/gr_off.yaml" ${args%:*} --json "$work/bad.json"; then

@@ -424,5 +424,37 @@ TEST(Stability, FloquetGrowthWithOneDamperOffIsThatOfTheSimulation) {
   EXPECT_LT(x.back(), 0.05);  // [m]: small, the rotor's motion linear
 }
 
+// Floquet's speeds are solved several at once (StabilityOptions::threads); each speed's roots
+// depend only on its steady state, so the results are those found one speed after another,
+// bit for bit.
+TEST(Stability, FloquetSpeedsSolvedAtOnceGiveTheResultsFoundInTurn) {
+  GroundResonanceRotor r = Reference(3000.0, 5000.0);
+  Case c = RotorbeamCase(r);
+  Case off = c;
+  off.root[1].damping = 0.0;
+  c.blade_changes = {{3, {{"root[1].damping", "0.0"}}}};
+  c.changed_blades = {off};
+  const Model model = BuildModel(c);
+  const std::vector<double> omega = {20.0, 30.0, 40.0, 50.0, 60.0};
+  StabilityOptions in_turn = Options(StabilityMethod::floquet, 1), at_once = in_turn;
+  in_turn.threads = 1;
+  at_once.threads = 3;
+  const StabilityResult a = SolveStability(model, omega, in_turn);
+  const StabilityResult b = SolveStability(model, omega, at_once);
+  ASSERT_EQ(a.omega, b.omega);
+  ASSERT_EQ(a.failure, b.failure);
+  ASSERT_EQ(a.branches.size(), b.branches.size());
+  for (size_t k = 0; k < a.branches.size(); ++k) {
+    EXPECT_EQ(a.branches[k].label, b.branches[k].label);
+    for (size_t j = 0; j < omega.size(); ++j) {
+      EXPECT_EQ(std::isnan(a.branches[k].real_part[j]), std::isnan(b.branches[k].real_part[j]));
+      if (std::isnan(a.branches[k].real_part[j])) continue;
+      EXPECT_EQ(a.branches[k].real_part[j], b.branches[k].real_part[j]);
+      EXPECT_EQ(a.branches[k].frequency_hz[j], b.branches[k].frequency_hz[j]);
+    }
+  }
+  EXPECT_EQ(a.unstable_at, b.unstable_at);
+}
+
 }  // namespace
 }  // namespace rotorbeam

@@ -3,11 +3,14 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <fmt/format.h>
+#include <future>
 #include <limits>
 #include <map>
 #include <numbers>
 
+#include "rotorbeam/analysis/available_cores.h"
 #include "rotorbeam/analysis/floquet.h"
 #include "rotorbeam/analysis/lowest_modes.h"
 #include "rotorbeam/analysis/mode_labels.h"
@@ -31,12 +34,17 @@ constexpr double kSteadyTolerance = 1e-8;
 // The multiblade matrices at kCheckAzimuth equal those at 0 to this fraction of their norm
 // (round-off is 1e-14; a periodic term left shows at its own size).
 constexpr double kTimeInvariance = 1e-8;
-// Floquet: the periodic matrices sampled at kSamples hub angles, their series to kHarmonics
+// Floquet: the periodic matrices sampled at kSamples hub angles or more (a multiple of the
+// blades), their series to kHarmonics
 // (the blades turn the support's coupling at 1/rev and its own terms at 2/rev, eq. in
 // docs/equations.md, "Rotor stability"); content beyond kBeyond relative fails the speed.
 constexpr int kSamples = 8, kHarmonics = 3;
 constexpr double kBeyond = 1e-9;
 constexpr double kStepAngle = 0.12;
+// Two blades of one model whose extended coordinates agree to this fraction have the same
+// equations at the same azimuth (identical blades at a steady state agree to Newton's
+// settling, 1e-11; the matrices then differ by as much, far below the roots' accuracy).
+constexpr double kSameState = 1e-9;
 // A blade's lowest eigenvalue of (K_s, M) below -kStaticInstability max(Omega^2, 1 s^-2): a
 // statically unstable state (round-off of a free hinge's zero is far below).
 constexpr double kStaticInstability = 1e-3;
@@ -386,17 +394,94 @@ std::string MultibladeRoots(const Model& model, const Eigen::VectorXd& Z, double
   return {};
 }
 
+// A blade's share of the reduced rotor's matrices, Pb^T A_b Pb (Pb = diag(Phi_b, I)) of its
+// equations in its extended coordinates (z_b, s).
+Reduced ReduceBlade(const Linearization& lin, const Eigen::MatrixXd& Phi, int ns) {
+  const int n = static_cast<int>(Phi.rows()), m = static_cast<int>(Phi.cols());
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n + ns, m + ns);
+  P.topLeftCorner(n, m) = Phi;
+  P.bottomRightCorner(ns, ns).setIdentity();
+  const auto reduce = [&P](const SparseMatrix& A) -> Eigen::MatrixXd {
+    const Eigen::MatrixXd AP = A * P;
+    return P.transpose() * AP;
+  };
+  return {reduce(lin.M), reduce(lin.D), reduce(lin.K)};
+}
+
+// The reduced rotor's matrices at the hub angles 2 pi k / samples, k = 0 ... samples - 1 (r0
+// at 0), samples a multiple of N. Each differs from r0 by its blades' shares: blade b at hub
+// angle psi_k is at the azimuth index (k + b samples / N) mod samples, so that the blades of
+// one model whose states agree (identical blades at a steady state, to Newton's settling)
+// pass the same azimuths, and each (model, azimuth) is evaluated once.
+std::vector<Reduced> ReducedOverRevolution(const Model& model, const Eigen::VectorXd& Z,
+                                           double omega, const Reduction& red, const Reduced& r0,
+                                           int samples) {
+  const int N = model.blade_count(), m = static_cast<int>(red.Phi[0].cols()),
+            ns = model.support_count(), step = samples / N;
+  struct Evaluated {
+    const Model* blade;
+    Eigen::VectorXd z;  // its extended coordinates
+    std::vector<Reduced> share;  // by azimuth index, evaluated where asked
+  };
+  std::vector<Evaluated> evaluated;
+  std::vector<int> of_blade(N);  // blade -> its entry in evaluated
+  for (int b = 0; b < N; ++b) {
+    const Model& blade = model.BladeModel(b);
+    const Eigen::VectorXd z = BladeCoordinates(model, Z, b);
+    const auto same = [&](const Evaluated& e) {
+      return e.blade == &blade && (e.z - z).lpNorm<Eigen::Infinity>() <=
+                                      kSameState * (1 + z.lpNorm<Eigen::Infinity>());
+    };
+    auto it = std::find_if(evaluated.begin(), evaluated.end(), same);
+    if (it == evaluated.end()) {
+      evaluated.push_back({&blade, z, std::vector<Reduced>(samples)});
+      it = std::prev(evaluated.end());
+    }
+    of_blade[b] = static_cast<int>(it - evaluated.begin());
+  }
+  const auto share = [&](int b, int a) -> const Reduced& {
+    Evaluated& e = evaluated[of_blade[b]];
+    if (e.share[a].M.size() == 0) {
+      BladeDrive drive;
+      drive.omega = omega;
+      drive.azimuth = 2 * std::numbers::pi * a / samples;
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(e.z.size());
+      e.share[a] = ReduceBlade(EvaluateBlade(*e.blade, e.z, zero, zero, drive, Jacobians::all),
+                               red.Phi[b], ns);
+    }
+    return e.share[a];
+  };
+  // blade b's share scattered into the rotor's reduced matrices, with the sign `sign`
+  const auto add = [&](int b, const Reduced& r, double sign, Reduced* out) {
+    const int o = b * m, os = N * m;
+    for (auto [A, a] : {std::pair{&out->M, &r.M}, {&out->D, &r.D}, {&out->K, &r.K}}) {
+      A->block(o, o, m, m) += sign * a->topLeftCorner(m, m);
+      A->block(o, os, m, ns) += sign * a->topRightCorner(m, ns);
+      A->block(os, o, ns, m) += sign * a->bottomLeftCorner(ns, m);
+      A->block(os, os, ns, ns) += sign * a->bottomRightCorner(ns, ns);
+    }
+  };
+  std::vector<Reduced> out(samples, r0);
+  for (int k = 1; k < samples; ++k) {
+    for (int b = 0; b < N; ++b) {
+      add(b, share(b, (k + b * step) % samples), 1.0, &out[k]);
+      add(b, share(b, (b * step) % samples), -1.0, &out[k]);
+    }
+  }
+  return out;
+}
+
 // The Floquet exponents of the reduced rotor (its periodic matrices from kSamples hub
-// angles). A failure, or empty.
+// angles or more). A failure, or empty.
 std::string FloquetRoots(const Model& model, const Eigen::VectorXd& Z, double omega,
                          const Reduction& red, const Reduced& r0, const Labeller& labeller,
                          int min_steps, std::vector<Root>* roots, int* unresolved) {
   const int N = model.blade_count(), m = static_cast<int>(red.Phi[0].cols()),
             ns = model.support_count();
+  const int samples = N * ((kSamples + N - 1) / N);  // a multiple of N
+  const std::vector<Reduced> at = ReducedOverRevolution(model, Z, omega, red, r0, samples);
   std::vector<Eigen::MatrixXd> Ms, Ds, Ks;
-  for (int k = 0; k < kSamples; ++k) {
-    const Reduced rk =
-        k == 0 ? r0 : EvaluateReduced(model, Z, omega, 2 * std::numbers::pi * k / kSamples, red);
+  for (const Reduced& rk : at) {
     Ms.push_back(rk.M);
     Ds.push_back(rk.D);
     Ks.push_back(rk.K);
@@ -435,51 +520,73 @@ std::string FloquetRoots(const Model& model, const Eigen::VectorXd& Z, double om
   return {};
 }
 
-}  // namespace
-
-StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMethod method,
-                                  const StabilityOptions& options, const Eigen::VectorXd* start,
-                                  bool check_invariance) {
+// A speed's steady state and its reduction (the sequential part of a sweep: each speed starts
+// from the last ones' states), then its roots (independent of the other speeds).
+struct SpeedWork {
   StabilityAtSpeed out;
+  Reduction red;
+  Reduced r0;
+};
+
+SpeedWork PrepareSpeed(const Model& model, double omega, const StabilityOptions& options,
+                       const Eigen::VectorXd* start) {
+  SpeedWork w;
+  StabilityAtSpeed& out = w.out;
   out.omega = omega;
   bool continued = false;
   out.failure = SolveSteadyState(model, omega, options, start, &out.Z, &continued);
-  if (!out.failure.empty()) return out;
+  if (!out.failure.empty()) return w;
   RotorEvaluation e0 = EvaluateAtRest(model, out.Z, omega, 0.0, Jacobians::all);
-  Reduction red = Reduce(model, out.Z, e0, options.modes);
+  w.red = Reduce(model, out.Z, e0, options.modes);
   // A blade statically unstable at the state continued from the last speeds is most often
   // another branch that Newton fell onto (an articulated blade hanging at rest: the
   // extrapolation lands on the inverted one); the state from scratch, which starts from the
   // rigid blade's stable hinge angles, is what `equilibrium` finds, and is taken where it is
   // statically stable.
-  if (continued && red.message.empty() &&
-      red.lowest < -kStaticInstability * std::max(omega * omega, 1.0)) {
+  if (continued && w.red.message.empty() &&
+      w.red.lowest < -kStaticInstability * std::max(omega * omega, 1.0)) {
     BladeDrive hub;
     hub.omega = omega;
     const RotorStatic again = SolveRotorSteadyState(model, hub, options.equilibrium).rotor;
     if (again.converged) {
       RotorEvaluation e = EvaluateAtRest(model, again.Z, omega, 0.0, Jacobians::all);
       Reduction r = Reduce(model, again.Z, e, options.modes);
-      if (r.message.empty() && r.lowest > red.lowest) {
+      if (r.message.empty() && r.lowest > w.red.lowest) {
         out.Z = again.Z;
         e0 = std::move(e);
-        red = std::move(r);
+        w.red = std::move(r);
       }
     }
   }
-  out.failure = red.message.empty() ? CheckSteadyState(model, out.Z, omega, e0) : red.message;
-  if (!out.failure.empty()) return out;
-  const Reduced r0{ReduceMatrix(e0.M, red), ReduceMatrix(e0.D, red), ReduceMatrix(e0.K, red)};
-  const Labeller labeller(model, options.modes, red.blade_labels,
-                          r0.M.diagonal().tail(model.support_count()), omega);
+  out.failure = w.red.message.empty() ? CheckSteadyState(model, out.Z, omega, e0) : w.red.message;
+  if (!out.failure.empty()) return w;
+  w.r0 = {ReduceMatrix(e0.M, w.red), ReduceMatrix(e0.D, w.red), ReduceMatrix(e0.K, w.red)};
+  return w;
+}
+
+void SolveRoots(const Model& model, StabilityMethod method, const StabilityOptions& options,
+                bool check_invariance, SpeedWork* w) {
+  StabilityAtSpeed& out = w->out;
+  if (!out.failure.empty()) return;
+  const Labeller labeller(model, options.modes, w->red.blade_labels,
+                          w->r0.M.diagonal().tail(model.support_count()), out.omega);
   std::vector<Root> roots;
-  out.failure = method == StabilityMethod::mbc || omega == 0
-                    ? MultibladeRoots(model, out.Z, omega, red, r0,
+  out.failure = method == StabilityMethod::mbc || out.omega == 0
+                    ? MultibladeRoots(model, out.Z, out.omega, w->red, w->r0,
                                       check_invariance && method == StabilityMethod::mbc, &roots)
-                    : FloquetRoots(model, out.Z, omega, red, r0, labeller, options.floquet_steps,
-                                   &roots, &out.unresolved);
+                    : FloquetRoots(model, out.Z, out.omega, w->red, w->r0, labeller,
+                                   options.floquet_steps, &roots, &out.unresolved);
   if (out.failure.empty()) out.modes = LabelRoots(roots, labeller);
-  return out;
+}
+
+}  // namespace
+
+StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMethod method,
+                                  const StabilityOptions& options, const Eigen::VectorXd* start,
+                                  bool check_invariance) {
+  SpeedWork w = PrepareSpeed(model, omega, options, start);
+  SolveRoots(model, method, options, check_invariance, &w);
+  return std::move(w.out);
 }
 
 StabilityResult SolveStability(const Model& model, const std::vector<double>& omega,
@@ -489,24 +596,51 @@ StabilityResult SolveStability(const Model& model, const std::vector<double>& om
   StabilityResult res;
   res.method = ResolveMethod(model, options.method);
   res.modes = options.modes;
-  std::vector<StabilityAtSpeed> speeds;
   std::vector<std::pair<double, Eigen::VectorXd>> solved;  // the last three (omega, Z)
   bool checked = false;  // the multiblade system's time invariance, at a speed above rest
+  // Floquet's roots, most of a speed's cost, are found for several speeds at once while the
+  // next steady states are solved (those follow each other); multiblade's are found in turn.
+  const int threads = options.threads > 0 ? options.threads : AvailableCores();
+  const bool parallel = res.method == StabilityMethod::floquet && threads > 1;
+  std::vector<SpeedWork> work;
+  work.reserve(omega.size());  // the workers hold pointers into it
+  std::deque<std::future<void>> running;
+  int reported = 0;
+  const auto report = [&] {
+    ++reported;
+    if (progress) progress(reported, static_cast<int>(omega.size()));
+  };
+  const auto finish_oldest = [&] {
+    running.front().get();
+    running.pop_front();
+    report();
+  };
   for (size_t k = 0; k < omega.size(); ++k) {
     const Eigen::VectorXd start = ExtrapolateInOmegaSquared(solved, omega[k]);
-    speeds.push_back(SolveStabilityAt(model, omega[k], res.method, options,
-                                      start.size() ? &start : nullptr, !checked));
-    checked = checked || (speeds.back().failure.empty() && omega[k] > 0);
-    if (speeds.back().failure.empty()) {
-      solved.emplace_back(omega[k], speeds.back().Z);
+    work.push_back(PrepareSpeed(model, omega[k], options, start.size() ? &start : nullptr));
+    SpeedWork* w = &work.back();
+    if (w->out.failure.empty()) {
+      solved.emplace_back(omega[k], w->out.Z);
       if (solved.size() > 3) solved.erase(solved.begin());
     }
-    if (progress) progress(static_cast<int>(k + 1), static_cast<int>(omega.size()));
+    if (parallel) {
+      running.push_back(std::async(std::launch::async, [&model, &res, &options, w] {
+        SolveRoots(model, res.method, options, false, w);
+      }));
+      while (static_cast<int>(running.size()) >= threads) finish_oldest();
+    } else {
+      SolveRoots(model, res.method, options, !checked, w);
+      checked = checked || (w->out.failure.empty() && omega[k] > 0);
+      report();
+    }
     if (k + 1 < omega.size() && keep_going && !keep_going()) {
       res.interrupted = true;
       break;
     }
   }
+  while (!running.empty()) finish_oldest();
+  std::vector<StabilityAtSpeed> speeds;
+  for (SpeedWork& w : work) speeds.push_back(std::move(w.out));
   const size_t n = speeds.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::map<std::string, size_t> index;

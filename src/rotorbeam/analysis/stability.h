@@ -40,6 +40,9 @@ struct StabilityOptions {
   /// Floquet's Magnus steps per revolution, at least (more where the support's modes need
   /// them: SolveStabilityAt)
   int floquet_steps = 64;
+  /// Floquet: the speeds whose roots are found at once, on as many threads (0: one per
+  /// available core, AvailableCores). The results do not depend on it.
+  int threads = 0;
   EquilibriumOptions equilibrium;
 };
 
