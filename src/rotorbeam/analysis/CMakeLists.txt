@@ -1,5 +1,5 @@
 add_library(rotorbeam_analysis blade_assembly.cc rotor_system.cc multiblade.cc modes.cc modal_model.cc lowest_modes.cc floquet.cc stability.cc mode_labels.cc blade_system.cc blade_energy.cc bordered_band_lu.cc campbell.cc equilibrium.cc
-  equilibrium_summary.cc simulation.cc sweep.cc mode_tracking.cc numerical_health.cc available_cores.cc)
+  equilibrium_summary.cc simulation.cc sweep.cc mode_tracking.cc numerical_health.cc available_cores.cc worker_pool.cc)
 target_include_directories(rotorbeam_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # LAPACK's banded LU comes from math/lapack, loaded at run time (nothing to link).
 target_link_libraries(rotorbeam_analysis PUBLIC rotorbeam_mbs PRIVATE fmt::fmt Spectra::Spectra Threads::Threads)
@@ -12,7 +12,7 @@ endif()
 
 rotorbeam_test(analysis_test SOURCES test/blade_system_test.cc test/multibody_test.cc
                test/modal_model_test.cc test/bordered_band_lu_test.cc test/rotor_system_test.cc
-               test/multiblade_test.cc test/floquet_test.cc
+               test/multiblade_test.cc test/floquet_test.cc test/worker_pool_test.cc
                LIBS rotorbeam_analysis)
 
 # Numerical health checks; they read the example cases, so they link the case reader.

@@ -10,24 +10,60 @@
 namespace rotorbeam {
 namespace {
 
-using Triplets = std::vector<Eigen::Triplet<double>>;
-
 // The weight of a support direction's mass along it (none on a rotation's inertia) [N].
 double SupportWeight(const Model& model, const SupportAxisSpec& a, double load_factor) {
   if (IsRotation(a.direction)) return 0.0;
   return a.inertia * load_factor * model.rotor.gravity.dot(SupportAxis(a.direction));
 }
 
-// Blade b's extended matrix into the rotor's: its own rows and columns at its offset, the
-// support's at the support's.
-void ScatterBlade(const Model& model, int blade, const SparseMatrix& A, Triplets* t) {
-  const int nz = model.BladeModel(blade).free_dofs(), o = BladeOffset(model, blade),
+// The rotor's matrix from the blades' extended ones A[b] (their own rows and columns at the
+// blade's offset, the support's at the support's, summed over the blades) and the support's
+// own diagonal `own`, written column after column in order: the blades' blocks are disjoint
+// and the support's rows and columns come last, so nothing is sorted. A support entry sums the
+// blades' in their order, then its own.
+SparseMatrix AssembleRotorMatrix(const Model& model, const std::vector<SparseMatrix>& A,
+                                 const Eigen::VectorXd& own) {
+  const int N = model.blade_count(), ns = model.support_count(), n = RotorDofs(model),
             os = SupportOffset(model);
-  const auto index = [&](int i) { return i < nz ? o + i : os + i - nz; };
-  for (int col = 0; col < A.outerSize(); ++col)
-    for (SparseMatrix::InnerIterator it(A, col); it; ++it)
-      t->emplace_back(index(static_cast<int>(it.row())), index(static_cast<int>(it.col())),
-                      it.value());
+  Eigen::Index nnz = ns;
+  for (const SparseMatrix& a : A) nnz += a.nonZeros();
+  SparseMatrix out(n, n);
+  out.reserve(nnz);
+  for (int b = 0; b < N; ++b) {
+    const int nz = model.BladeModel(b).free_dofs(), o = BladeOffset(model, b);
+    for (int j = 0; j < nz; ++j) {
+      out.startVec(o + j);
+      for (SparseMatrix::InnerIterator it(A[b], j); it; ++it) {
+        const int i = static_cast<int>(it.row());
+        out.insertBack(i < nz ? o + i : os + i - nz, o + j) = it.value();
+      }
+    }
+  }
+  Eigen::VectorXd ss(ns);
+  std::vector<bool> present(ns);
+  for (int k = 0; k < ns; ++k) {
+    out.startVec(os + k);
+    ss.setZero();
+    std::fill(present.begin(), present.end(), false);
+    present[k] = true;  // the support's own term
+    for (int b = 0; b < N; ++b) {
+      const int nz = model.BladeModel(b).free_dofs(), o = BladeOffset(model, b);
+      for (SparseMatrix::InnerIterator it(A[b], nz + k); it; ++it) {
+        const int i = static_cast<int>(it.row());
+        if (i < nz) {
+          out.insertBack(o + i, os + k) = it.value();
+        } else {
+          ss(i - nz) += it.value();
+          present[i - nz] = true;
+        }
+      }
+    }
+    ss(k) += own(k);
+    for (int i = 0; i < ns; ++i)
+      if (present[i]) out.insertBack(os + i, os + k) = ss(i);
+  }
+  out.finalize();
+  return out;
 }
 
 // The rotor's stiffness K (on the unknowns: every blade coordinate and the support directions
@@ -131,12 +167,12 @@ RotorEvaluation EvaluateRotor(const Model& model, const Eigen::VectorXd& Z,
   const bool stiffness = jacobians != Jacobians::none, matrices = jacobians == Jacobians::all;
   RotorEvaluation out;
   out.residual = Eigen::VectorXd::Zero(n);
-  Triplets tk, td, tm;
+  std::vector<SparseMatrix> K, D, M;  // the blades' extended matrices
   for (int b = 0; b < model.blade_count(); ++b) {
     BladeDrive drive = hub;
     drive.azimuth = hub.azimuth + BladeAzimuth(model, b);
     const int nz = model.BladeModel(b).free_dofs();
-    const Linearization lin = EvaluateBlade(
+    Linearization lin = EvaluateBlade(
         model.BladeModel(b), BladeCoordinates(model, Z, b), BladeCoordinates(model, Zd, b),
         BladeCoordinates(model, Zdd, b), drive, jacobians);
     out.residual.segment(BladeOffset(model, b), nz) = lin.residual.head(nz);
@@ -144,41 +180,27 @@ RotorEvaluation EvaluateRotor(const Model& model, const Eigen::VectorXd& Z,
     out.root_loads.push_back(lin.root_loads);
     out.drive_torque.push_back(lin.drive_torque);
     if (!stiffness) continue;
-    if (b == 0) {  // every blade's pattern is the first's
-      const size_t nnz = static_cast<size_t>(lin.K.nonZeros()) * model.blade_count() + ns;
-      tk.reserve(nnz);
-      if (matrices) {
-        td.reserve(static_cast<size_t>(lin.D.nonZeros()) * model.blade_count() + ns);
-        tm.reserve(static_cast<size_t>(lin.M.nonZeros()) * model.blade_count() + ns);
-      }
-    }
-    ScatterBlade(model, b, lin.K, &tk);
+    K.push_back(std::move(lin.K));
     if (!matrices) continue;
-    ScatterBlade(model, b, lin.D, &td);
-    ScatterBlade(model, b, lin.M, &tm);
+    D.push_back(std::move(lin.D));
+    M.push_back(std::move(lin.M));
   }
   // The support's own mass, damper, spring and weight.
+  Eigen::VectorXd k_s(ns), d_s(ns), m_s(ns);
   for (int k = 0; k < ns; ++k) {
     const SupportAxisSpec& a = model.support[k];
     const int i = os + k;
     out.residual(i) += a.inertia * Zdd(i) + a.damping * Zd(i) + a.stiffness * Z(i) -
                        SupportWeight(model, a, hub.load_factor);
-    if (!stiffness) continue;
-    tk.emplace_back(i, i, a.stiffness);
-    if (!matrices) continue;
-    td.emplace_back(i, i, a.damping);
-    tm.emplace_back(i, i, a.inertia);
+    k_s(k) = a.stiffness;
+    d_s(k) = a.damping;
+    m_s(k) = a.inertia;
   }
   if (!stiffness) return out;
-  const auto build = [n](const Triplets& t) {
-    SparseMatrix m(n, n);
-    m.setFromTriplets(t.begin(), t.end());
-    return m;
-  };
-  out.K = build(tk);
+  out.K = AssembleRotorMatrix(model, K, k_s);
   if (!matrices) return out;
-  out.D = build(td);
-  out.M = build(tm);
+  out.D = AssembleRotorMatrix(model, D, d_s);
+  out.M = AssembleRotorMatrix(model, M, m_s);
   return out;
 }
 

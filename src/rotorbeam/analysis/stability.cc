@@ -3,9 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <fmt/format.h>
-#include <future>
+#include <optional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -18,6 +17,7 @@
 #include "rotorbeam/analysis/modes.h"
 #include "rotorbeam/analysis/multiblade.h"
 #include "rotorbeam/analysis/rotor_system.h"
+#include "rotorbeam/analysis/worker_pool.h"
 #include "rotorbeam/mbs/input_error.h"
 
 namespace rotorbeam {
@@ -528,8 +528,11 @@ struct SpeedWork {
   Reduced r0;
 };
 
+// The steady state is checked at another hub angle (CheckSteadyState) where `check_steady`, and
+// always for dissimilar blades (identical blades with gravity along the shaft are steady by
+// symmetry: the check is against a model that is not, and is made at a sweep's first speed).
 SpeedWork PrepareSpeed(const Model& model, double omega, const StabilityOptions& options,
-                       const Eigen::VectorXd* start) {
+                       const Eigen::VectorXd* start, bool check_steady) {
   SpeedWork w;
   StabilityAtSpeed& out = w.out;
   out.omega = omega;
@@ -558,7 +561,9 @@ SpeedWork PrepareSpeed(const Model& model, double omega, const StabilityOptions&
       }
     }
   }
-  out.failure = w.red.message.empty() ? CheckSteadyState(model, out.Z, omega, e0) : w.red.message;
+  out.failure = w.red.message;
+  if (out.failure.empty() && (check_steady || !model.identical_blades()))
+    out.failure = CheckSteadyState(model, out.Z, omega, e0);
   if (!out.failure.empty()) return w;
   w.r0 = {ReduceMatrix(e0.M, w.red), ReduceMatrix(e0.D, w.red), ReduceMatrix(e0.K, w.red)};
   return w;
@@ -584,7 +589,7 @@ void SolveRoots(const Model& model, StabilityMethod method, const StabilityOptio
 StabilityAtSpeed SolveStabilityAt(const Model& model, double omega, StabilityMethod method,
                                   const StabilityOptions& options, const Eigen::VectorXd* start,
                                   bool check_invariance) {
-  SpeedWork w = PrepareSpeed(model, omega, options, start);
+  SpeedWork w = PrepareSpeed(model, omega, options, start, true);
   SolveRoots(model, method, options, check_invariance, &w);
   return std::move(w.out);
 }
@@ -597,48 +602,50 @@ StabilityResult SolveStability(const Model& model, const std::vector<double>& om
   res.method = ResolveMethod(model, options.method);
   res.modes = options.modes;
   std::vector<std::pair<double, Eigen::VectorXd>> solved;  // the last three (omega, Z)
-  bool checked = false;  // the multiblade system's time invariance, at a speed above rest
-  // Floquet's roots, most of a speed's cost, are found for several speeds at once while the
-  // next steady states are solved (those follow each other); multiblade's are found in turn.
+  // identical blades' steady state and the multiblade system's time invariance, at the first
+  // speed solved above rest
+  bool checked = false;
+  // Floquet's roots, most of a speed's cost, are found for several speeds at once by a pool of
+  // threads while this one solves the next steady states (those follow each other);
+  // multiblade's are found in turn.
   const int threads = options.threads > 0 ? options.threads : AvailableCores();
   const bool parallel = res.method == StabilityMethod::floquet && threads > 1;
   std::vector<SpeedWork> work;
   work.reserve(omega.size());  // the workers hold pointers into it
-  std::deque<std::future<void>> running;
+  std::optional<WorkerPool> pool;
+  if (parallel) pool.emplace(threads);
   int reported = 0;
-  const auto report = [&] {
-    ++reported;
-    if (progress) progress(reported, static_cast<int>(omega.size()));
-  };
-  const auto finish_oldest = [&] {
-    running.front().get();
-    running.pop_front();
-    report();
+  const auto report = [&](int done) {
+    for (; reported < done; ++reported)
+      if (progress) progress(reported + 1, static_cast<int>(omega.size()));
   };
   for (size_t k = 0; k < omega.size(); ++k) {
     const Eigen::VectorXd start = ExtrapolateInOmegaSquared(solved, omega[k]);
-    work.push_back(PrepareSpeed(model, omega[k], options, start.size() ? &start : nullptr));
+    work.push_back(
+        PrepareSpeed(model, omega[k], options, start.size() ? &start : nullptr, !checked));
     SpeedWork* w = &work.back();
     if (w->out.failure.empty()) {
       solved.emplace_back(omega[k], w->out.Z);
       if (solved.size() > 3) solved.erase(solved.begin());
     }
-    if (parallel) {
-      running.push_back(std::async(std::launch::async, [&model, &res, &options, w] {
-        SolveRoots(model, res.method, options, false, w);
-      }));
-      while (static_cast<int>(running.size()) >= threads) finish_oldest();
+    if (pool) {
+      pool->Submit([&model, &res, &options, w] { SolveRoots(model, res.method, options, false, w); });
+      checked = checked || (w->out.failure.empty() && omega[k] > 0);
+      report(pool->Completed());
     } else {
       SolveRoots(model, res.method, options, !checked, w);
       checked = checked || (w->out.failure.empty() && omega[k] > 0);
-      report();
+      report(static_cast<int>(k + 1));
     }
     if (k + 1 < omega.size() && keep_going && !keep_going()) {
       res.interrupted = true;
       break;
     }
   }
-  while (!running.empty()) finish_oldest();
+  if (pool) {
+    for (int done = reported; done < static_cast<int>(work.size());) report(done = pool->WaitForMore(done));
+    pool->Finish();
+  }
   std::vector<StabilityAtSpeed> speeds;
   for (SpeedWork& w : work) speeds.push_back(std::move(w.out));
   const size_t n = speeds.size();
