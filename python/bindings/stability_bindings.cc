@@ -30,16 +30,18 @@ Eigen::MatrixXd Table(const StabilityOut& s, std::vector<double> StabilityBranch
 
 StabilityOut RunStability(const Case& in, const std::optional<std::vector<double>>& range,
                           std::optional<double> omega, const std::string& method, int modes,
-                          int max_iterations) {
+                          int max_iterations, std::optional<int> threads) {
   const Case c = WithOverrides(in, omega, std::nullopt);
   const std::optional<StabilityMethod> chosen = ParseName<StabilityMethod>(method);
   if (!chosen) BadArgument("method", "expected auto, mbc or floquet, got '" + method + "'");
   const std::vector<double> w = range ? OmegaRange(*range) : SpeedRange(0, c.rotor.omega, 11);
   if (!(w.front() < w.back())) BadArgument("omega_range", "expected increasing speeds, start < stop");
   CheckCount("modes", modes, 1, 500);
+  if (threads) CheckCount("threads", *threads, 1, 256);
   StabilityOptions options;
   options.method = *chosen;
   options.modes = modes;
+  options.threads = threads.value_or(0);
   options.equilibrium = NewtonOptions(max_iterations);
   const Model m = BuildModel(c);
   CheckStabilityRequest(c, m, options);
@@ -129,12 +131,13 @@ void RegisterStability(py::module_& m) {
 
   m.def("stability", &RunStability, py::arg("case"), py::arg("omega_range") = py::none(),
         py::arg("omega") = py::none(), py::arg("method") = "auto", py::arg("modes") = 10,
-        py::arg("max_iterations") = 40,
+        py::arg("max_iterations") = 40, py::arg("threads") = py::none(),
         "The rotor's stability (`rotorbeam stability`): its modes in the non-rotating frame\n"
         "over omega_range = (start, stop, count) [rad/s] (default (0, omega, 11)), by method\n"
         "'mbc' (multiblade coordinates), 'floquet' or 'auto', each blade reduced to `modes`\n"
-        "modes. A speed without a steady state is marked in `failure` (its values NaN), the\n"
-        "others kept; bad requests raise InputError.");
+        "modes; Floquet's speeds on `threads` threads (default: every available core; the\n"
+        "results do not depend on it). A speed without a steady state is marked in `failure`\n"
+        "(its values NaN), the others kept; bad requests raise InputError.");
 }
 
 }  // namespace rotorbeam::python

@@ -43,6 +43,10 @@ def test_one_damper_off_is_unstable_by_floquet(ground_resonance):
     assert 20 <= start < stop <= 30 and growth > 0.1
     # the largest real part per speed, from the arrays, is the range's
     assert np.nanmax(result.real_part) == pytest.approx(growth, rel=1e-15)
+    # the speeds solved one after another: the same numbers
+    in_turn = rotorbeam.stability(case, omega_range=(20, 30, 3), modes=2, threads=1)
+    assert np.array_equal(in_turn.real_part, result.real_part, equal_nan=True)
+    assert np.array_equal(in_turn.frequency_hz, result.frequency_hz, equal_nan=True)
 
 
 def test_stability_checks_its_arguments(ground_resonance):
@@ -52,6 +56,8 @@ def test_stability_checks_its_arguments(ground_resonance):
         rotorbeam.stability(ground_resonance, omega_range=(10, 10, 3))
     with pytest.raises(ValueError, match="modes"):
         rotorbeam.stability(ground_resonance, omega_range=(10, 20, 2), modes=0)
+    with pytest.raises(ValueError, match="threads"):
+        rotorbeam.stability(ground_resonance, omega_range=(10, 20, 2), threads=0)
     with pytest.raises(ValueError, match="a blade's generalized coordinates"):
         rotorbeam.stability(ground_resonance, omega_range=(10, 20, 2), modes=500)
     d = ground_resonance.to_dict()
