@@ -194,14 +194,14 @@ rotorbeam::Model PulsedArticulatedRotor(int blades, int elements,
   c.rotor.blades = blades;
   c.blade.mesh.elements = elements;
   c.support = std::move(support);
-  rotorbeam::Model model = rotorbeam::BuildModel(c);
-  rotorbeam::TimeFunction pulse;
-  pulse.type = rotorbeam::TimeFunction::Type::pulse;
-  pulse.start = 0.001;
-  pulse.duration = 0.005;
-  rotorbeam::AddPointLoad(&model, model.axis_length, Eigen::Vector3d(0, 50, 100),
-                          Eigen::Vector3d::Zero(), pulse);
-  return model;
+  rotorbeam::ExternalLoad tip;  // a pulse at the tip
+  tip.s = rotorbeam::BuildModel(c).axis_length;
+  tip.force = Eigen::Vector3d(0, 50, 100);
+  tip.time.type = rotorbeam::TimeFunction::Type::pulse;
+  tip.time.start = 0.001;
+  tip.time.duration = 0.005;
+  c.blade.loads.push_back(tip);
+  return rotorbeam::BuildModel(c);
 }
 
 // `steps` steps of 1 deg azimuth, timed; counters: steps and Newton iterations per step.

@@ -105,9 +105,11 @@ TEST(Cantilever, FrequenciesConvergeAtTheExpectedOrder) {
 TEST(Cantilever, StaticTipDeflectionsMatchBeamTheory) {
   for (int ne : {1, 4, 16}) {
     const testing::UniformBeam b = Slender(ne);
-    Model m = BuildModel(testing::UniformBeamCase(b));
     const double P = 0.02;
-    AddPointLoad(&m, b.length, Eigen::Vector3d(0, 0, P), Eigen::Vector3d::Zero());
+    Case cp = testing::UniformBeamCase(b);
+    cp.blade.loads = {{.s = b.length, .force = Eigen::Vector3d(0, 0, P),
+                       .moment = Eigen::Vector3d::Zero(), .time = {}}};
+    const Model m = BuildModel(cp);
     const EquilibriumResult eq = SolveEquilibrium(m, 0.0);
     ASSERT_TRUE(eq.converged);
     const double expected = P * std::pow(b.length, 3) / (3 * b.EI_flap);
@@ -138,8 +140,9 @@ TEST(Cantilever, TipSpringOffTheAxisTakesItsShareOfTheLoad) {
   spring.to = testing::OnBlade(b.length, a, 0.0);
   spring.elastic.coefficient = k;
   c.force_elements = {spring};
-  Model m = BuildModel(c);
-  AddPointLoad(&m, b.length, Eigen::Vector3d(0, 0, P), Eigen::Vector3d::Zero());
+  c.blade.loads = {{.s = b.length, .force = Eigen::Vector3d(0, 0, P),
+                    .moment = Eigen::Vector3d::Zero(), .time = {}}};
+  const Model m = BuildModel(c);
   const EquilibriumResult eq = SolveEquilibrium(m, 0.0);
   ASSERT_TRUE(eq.converged) << eq.message;
   const double K_w = 3 * b.EI_flap / std::pow(b.length, 3), K_phi = b.GJ / b.length;

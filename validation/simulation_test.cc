@@ -132,18 +132,20 @@ EnergyRun FreeVibration(double omega, double force, bool gravity, bool force_ele
   c.model.structural_damping = {};
   for (RootStep& s : c.root) s.damping = 0.0;
   c.blade.mesh.elements = 4;
-  Model m = BuildModel(c);
-  const EquilibriumResult eq = SolveEquilibrium(m, omega);
+  const Model unloaded = BuildModel(c);
+  const EquilibriumResult eq = SolveEquilibrium(unloaded, omega);
   EXPECT_TRUE(eq.converged);
-  const ModesResult modes = SolveModes(m, eq.q, omega, 1);
+  const ModesResult modes = SolveModes(unloaded, eq.q, omega, 1);
   EXPECT_TRUE(modes.ok);
   const double period = 1 / modes.modes.front().frequency_hz;
-  TimeFunction pulse;
-  pulse.type = TimeFunction::Type::pulse;
-  pulse.start = period;  // after the start, so that the equilibrium is the unloaded one
-  pulse.duration = 0.25 * period;
-  AddPointLoad(&m, m.axis_length, Eigen::Vector3d(0, 0.5, 1.0) * force, Eigen::Vector3d(0, 0, 0),
-               pulse);
+  ExternalLoad tip;
+  tip.s = unloaded.axis_length;
+  tip.force = Eigen::Vector3d(0, 0.5, 1.0) * force;
+  tip.time.type = TimeFunction::Type::pulse;
+  tip.time.start = period;  // after the start, so that the equilibrium is the unloaded one
+  tip.time.duration = 0.25 * period;
+  c.blade.loads.push_back(tip);
+  const Model m = BuildModel(c);
   SimulationOptions o;
   o.rho_inf = 1.0;
   o.dt = period / 16;
@@ -225,18 +227,20 @@ TEST(Simulation, FreeResponseShowsTheFrequenciesOfTheEigenAnalysis) {
   Case c = ReadCaseFile(SourceDir() + "/cases/twisted_blade.yaml");
   c.rotor.blades = 1;
   c.blade.mesh.elements = testing::kSanitized ? 4 : 10;  // the same check, fewer DOFs per step
-  Model m = BuildModel(c);
+  ExternalLoad tip;
+  tip.s = BuildModel(c).axis_length;
+  tip.force = Eigen::Vector3d(0, 50.0, 50.0);
+  tip.time.type = TimeFunction::Type::pulse;
+  tip.time.start = 0.01;
+  tip.time.duration = 0.01;
+  c.blade.loads.push_back(tip);
+  const Model m = BuildModel(c);
   const EquilibriumResult eq = SolveEquilibrium(m, c.rotor.omega);
   ASSERT_TRUE(eq.converged);
   const ModesResult modes = SolveModes(m, eq.q, c.rotor.omega, 6);
   ASSERT_TRUE(modes.ok);
   const double f_flap = FrequenciesOfType(modes, ModeType::flap).at(0);
   const double f_lag = FrequenciesOfType(modes, ModeType::lag).at(0);
-  TimeFunction pulse;
-  pulse.type = TimeFunction::Type::pulse;
-  pulse.start = 0.01;
-  pulse.duration = 0.01;
-  AddPointLoad(&m, m.axis_length, Eigen::Vector3d(0, 50.0, 50.0), Eigen::Vector3d::Zero(), pulse);
   SimulationOptions o;
   o.dt = 1 / (40 * std::max(f_flap, f_lag));
   o.t_end = 40 / std::min(f_flap, f_lag);

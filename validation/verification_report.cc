@@ -109,8 +109,10 @@ void Cantilever(std::vector<Row>* rows) {
                    std::sqrt(t.GJ / 0.02) / (4 * t.length),
                    Frequencies(BuildModel(testing::UniformBeamCase(t)), 0, ModeType::torsion).at(0), 1e-6,
                    false});
-  Model ml = BuildModel(testing::UniformBeamCase(b));
-  AddPointLoad(&ml, b.length, Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d::Zero());
+  Case cl = testing::UniformBeamCase(b);
+  cl.blade.loads = {{.s = b.length, .force = Eigen::Vector3d(0, 0, 0.02),
+                     .moment = Eigen::Vector3d::Zero(), .time = {}}};
+  const Model ml = BuildModel(cl);
   rows->push_back({"cantilever tip deflection, tip load [m]", "P L^3 / (3 EI)",
                    0.02 * 8 / (3 * b.EI_flap), TipDisplacement(ml, SolveEquilibrium(ml, 0).q)(2),
                    1e-7, false});
@@ -122,8 +124,9 @@ void Cantilever(std::vector<Row>* rows) {
                    TipDisplacement(mg, SolveEquilibrium(mg, 0).q)(2), 1e-7, false});
   Case ct = testing::UniformBeamCase(b);
   for (SectionStation& st : ct.blade.sections) st.GA = Eigen::Vector2d(2e5, 5e4);
-  Model mt = BuildModel(ct);
-  AddPointLoad(&mt, b.length, Eigen::Vector3d(0, 0, 0.02), Eigen::Vector3d::Zero());
+  ct.blade.loads = {{.s = b.length, .force = Eigen::Vector3d(0, 0, 0.02),
+                     .moment = Eigen::Vector3d::Zero(), .time = {}}};
+  const Model mt = BuildModel(ct);
   rows->push_back({"Timoshenko tip deflection [m]", "P L^3 / (3 EI) + P L / GA",
                    0.02 * 8 / (3 * b.EI_flap) + 0.02 * 2 / 5e4,
                    TipDisplacement(mt, SolveEquilibrium(mt, 0).q)(2), 1e-7, false});

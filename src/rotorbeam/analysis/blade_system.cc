@@ -62,13 +62,13 @@ double TipElasticTwist(const Model& model, const Eigen::VectorXd& z) {
 
 std::string DescribeDof(const Model& model, int i) {
   if (i >= model.flexible_dofs()) return "hinge " + model.chain.hinges[i - model.flexible_dofs()].name;
-  const int full = i + kNodeDofs, k = full % 10;
+  const int full = i + kNodeDofs, k = full % kDofStride;
   static const char* kNodal[] = {"translation x", "translation y", "translation z",
                                  "rotation x",    "rotation y",    "rotation z"};
   static const char* kEnd[] = {"axial strain at end A", "twist rate at end A",
                                "axial strain at end B", "twist rate at end B"};
-  return k < kNodeDofs ? fmt::format("node {}, {}", full / 10, kNodal[k])
-                       : fmt::format("element {}, {}", full / 10 + 1, kEnd[k - kNodeDofs]);
+  return k < kNodeDofs ? fmt::format("node {}, {}", full / kDofStride, kNodal[k])
+                       : fmt::format("element {}, {}", full / kDofStride + 1, kEnd[k - kNodeDofs]);
 }
 
 std::string FirstNonFinite(const Model& model, const Eigen::VectorXd& v) {

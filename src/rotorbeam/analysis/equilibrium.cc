@@ -38,10 +38,10 @@ double TangentRoundOff(const Model& model, const SparseMatrix& K) {
   const double eps = std::numeric_limits<double>::epsilon();
   double sum = 0;
   for (int i = 0; i < model.flexible_dofs(); ++i) {
-    const int full = i + kNodeDofs, k = full % 10;
+    const int full = i + kNodeDofs, k = full % kDofStride;
     double x = 1.0;
     if (k < 3) {
-      const int node = full / 10;
+      const int node = full / kDofStride;
       double h = 0;
       if (node > 0) h = std::max(h, model.elements[node - 1].L);
       if (node < model.element_count()) h = std::max(h, model.elements[node].L);

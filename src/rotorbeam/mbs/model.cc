@@ -13,6 +13,16 @@
 namespace rotorbeam {
 namespace {
 
+// A force and moment (FFR) at arc length s [m] of the blade (eq. 16), on the element there.
+void AddPointLoad(Model* model, double s, const Eigen::Vector3d& force,
+                  const Eigen::Vector3d& moment, const TimeFunction& time) {
+  size_t e = 0;
+  while (e + 1 < model->elements.size() && s > model->elements[e].s1) ++e;
+  const BeamElement& el = model->elements[e];
+  model->loads.push_back({static_cast<int>(e), std::clamp((s - el.s0) / el.L, 0.0, 1.0), force,
+                          moment, time});
+}
+
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // The polyline reference axis: vertices, their arc lengths and twists.
@@ -221,13 +231,5 @@ Eigen::VectorXd ForceElementVariables(const Model& model, const std::vector<Forc
   return x;
 }
 
-void AddPointLoad(Model* model, double s, const Eigen::Vector3d& force,
-                  const Eigen::Vector3d& moment, const TimeFunction& time) {
-  size_t e = 0;
-  while (e + 1 < model->elements.size() && s > model->elements[e].s1) ++e;
-  const BeamElement& el = model->elements[e];
-  model->loads.push_back({static_cast<int>(e), std::clamp((s - el.s0) / el.L, 0.0, 1.0), force,
-                          moment, time});
-}
 
 }  // namespace rotorbeam

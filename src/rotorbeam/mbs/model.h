@@ -32,6 +32,9 @@ struct PointLoad {
   TimeFunction time;  ///< factor on force and moment over time
 };
 
+/// The full DOF vector's period: a node's DOFs and its element's differential ones.
+inline constexpr int kDofStride = kNodeDofs + kDifferentialDofs;
+
 struct Model {
   std::string name;
   Rotor rotor;
@@ -63,7 +66,7 @@ struct Model {
   bool identical_blades() const { return changed.empty(); }
 
   int element_count() const { return static_cast<int>(elements.size()); }
-  int full_dofs() const { return 10 * element_count() + kNodeDofs; }
+  int full_dofs() const { return kDofStride * element_count() + kNodeDofs; }
   int flexible_dofs() const { return full_dofs() - kNodeDofs; }
   int hinge_count() const { return chain.hinge_count(); }
   /// Size of one blade's generalized coordinates z = (flexible DOFs, hinge angles).
@@ -77,9 +80,9 @@ struct Model {
   int SupportIndex(int k) const { return free_dofs() + k; }
   int blade_count() const { return rotor.blades; }
   /// Full index of element e's first DOF.
-  static int ElementOffset(int e) { return 10 * e; }
+  static int ElementOffset(int e) { return kDofStride * e; }
   /// Full index of node i's first DOF.
-  static int NodeOffset(int i) { return 10 * i; }
+  static int NodeOffset(int i) { return kDofStride * i; }
 };
 
 /// A variable of a force element (ForceElement::variable_count) in the blade's coordinates:
@@ -98,10 +101,5 @@ Eigen::VectorXd ForceElementVariables(const Model& model, const std::vector<Forc
 /// Discretizes the case: nodes at every property jump and axis vertex (inserted, or the
 /// nearest mesh node moved there), elements with their section points and point masses.
 Model BuildModel(const Case& c);
-
-/// Adds a force and moment (FFR) at arc length s [m] of the blade (eq. 16), to this model's
-/// blades (not to the changed ones).
-void AddPointLoad(Model* model, double s, const Eigen::Vector3d& force,
-                  const Eigen::Vector3d& moment, const TimeFunction& time = {});
 
 }  // namespace rotorbeam

@@ -28,14 +28,14 @@ Model PulsedBlade(double force, bool damped = true) {
     c.model.structural_damping = {};
     for (RootStep& s : c.root) s.damping = 0.0;
   }
-  Model m = BuildModel(c);
-  TimeFunction pulse;
-  pulse.type = TimeFunction::Type::pulse;
-  pulse.start = 0.002;
-  pulse.duration = 0.01;
-  AddPointLoad(&m, m.axis_length, Eigen::Vector3d(0, 0.5, 1.0) * force, Eigen::Vector3d::Zero(),
-               pulse);
-  return m;
+  ExternalLoad tip;  // a pulse at the tip
+  tip.s = BuildModel(c).axis_length;
+  tip.force = Eigen::Vector3d(0, 0.5, 1.0) * force;
+  tip.time.type = TimeFunction::Type::pulse;
+  tip.time.start = 0.002;
+  tip.time.duration = 0.01;
+  c.blade.loads.push_back(tip);
+  return BuildModel(c);
 }
 
 std::vector<BladeSample> Integrate(const Model& m, const SimulationOptions& o,
