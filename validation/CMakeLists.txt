@@ -26,7 +26,7 @@ if(ROTORBEAM_TESTS)
   add_executable(verification_report verification_report.cc)
   target_include_directories(verification_report PRIVATE ${PROJECT_SOURCE_DIR}/validation)
   target_link_libraries(verification_report PRIVATE rotorbeam_reference rotorbeam_analysis
-                        rotorbeam_io fmt::fmt)
+                        rotorbeam_io ${ROTORBEAM_FMT})
   target_compile_definitions(verification_report PRIVATE
                              ROTORBEAM_BUILT_FROM="${PROJECT_SOURCE_DIR}")
   rotorbeam_warnings(verification_report)

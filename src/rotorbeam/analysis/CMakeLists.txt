@@ -2,7 +2,7 @@ add_library(rotorbeam_analysis blade_assembly.cc rotor_system.cc multiblade.cc m
   equilibrium_summary.cc simulation.cc sweep.cc mode_tracking.cc numerical_health.cc available_cores.cc worker_pool.cc)
 target_include_directories(rotorbeam_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # LAPACK's banded LU comes from math/lapack, loaded at run time (nothing to link).
-target_link_libraries(rotorbeam_analysis PUBLIC rotorbeam_mbs PRIVATE fmt::fmt Spectra::Spectra Threads::Threads)
+target_link_libraries(rotorbeam_analysis PUBLIC rotorbeam_mbs PRIVATE ${ROTORBEAM_FMT} Spectra::Spectra Threads::Threads)
 rotorbeam_warnings(rotorbeam_analysis)
 # GCC 12 reports a false -Wuse-after-free inside Spectra's UpperHessenbergEigen (inlined
 # Eigen temporaries); the code is correct and the warning is only silenced for this file.

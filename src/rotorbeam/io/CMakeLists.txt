@@ -4,7 +4,7 @@ add_library(rotorbeam_io case_reader.cc section_csv.cc bmodes_import.cc provenan
             atomic_file.cc)
 target_include_directories(rotorbeam_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotorbeam_io PUBLIC rotorbeam_mbs nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp fmt::fmt PkgConfig::nettle)
+                      PRIVATE ${ROTORBEAM_YAML_CPP} ${ROTORBEAM_FMT} ${ROTORBEAM_NETTLE})
 target_compile_definitions(rotorbeam_io PRIVATE ROTORBEAM_VERSION="${PROJECT_VERSION}")
 rotorbeam_warnings(rotorbeam_io)
 

@@ -3,5 +3,5 @@
 add_library(rotorbeam_report result_json.cc result_tables.cc time_series.cc)
 target_include_directories(rotorbeam_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotorbeam_report PUBLIC rotorbeam_analysis rotorbeam_io
-                      nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+                      nlohmann_json::nlohmann_json PRIVATE ${ROTORBEAM_FMT})
 rotorbeam_warnings(rotorbeam_report)
