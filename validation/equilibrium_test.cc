@@ -145,6 +145,39 @@ TEST(Equilibrium, CampbellSweepsOfHingedBladesWithSpringsStayOnTheBranch) {
                                     {0.0, 8.0, 16.0, 24.0, 32.0, 40.0}, 3);
 }
 
+// An undamped blade in vacuum is neutrally stable: a gyroscopic, conservative system. The
+// example blade (twisted, offsets) at 25 and 30 rad/s has roots with real parts of 1e-6 to
+// 3e-6 of their size (0.00045 1/s at 23.6 Hz), which the modes reported as flutter: they are
+// what the tangent's small skew part K_a (the complemented S's first-order projection about
+// the deformed state) gives, the first-order shift -x^H K_a x / x^H (2 lambda M + D) x,
+// which they equal to 1e-3 of themselves (perturbation theory against the eigen-solution).
+TEST(Equilibrium, AnUndampedBladeIsNotReportedFlutteringByItsTangentsAsymmetry) {
+  const Model m = BuildModel(ReadCaseFile(Source("cases/twisted_blade.yaml")));
+  for (const double omega : {25.0, 30.0}) {
+    const EquilibriumResult eq = SolveEquilibrium(m, omega);
+    ASSERT_TRUE(eq.converged) << eq.message;
+    const ModesResult modes = SolveModes(m, eq.q, omega, 10);
+    ASSERT_TRUE(modes.ok) << modes.message;
+    EXPECT_TRUE(modes.stable) << omega << ": " << modes.instability;
+    const Linearization lin = Linearize(m, eq.q, SteadyDrive(m, omega));
+    const Eigen::MatrixXd K = lin.K, D = lin.D, M = lin.M;
+    const Eigen::MatrixXd Ka = 0.5 * (K - K.transpose());
+    double largest = 0;
+    for (const Mode& mode : modes.modes) {
+      if (mode.rigid) continue;
+      const Eigen::VectorXcd& x = mode.shape;
+      const std::complex<double> l = mode.lambda;
+      const std::complex<double> shift =
+          -x.dot(Ka.cast<std::complex<double>>() * x) /
+          x.dot((2.0 * l * M.cast<std::complex<double>>() + D.cast<std::complex<double>>()) * x);
+      EXPECT_NEAR(l.real(), shift.real(), 1e-3 * std::abs(shift) + 1e-12 * std::abs(l))
+          << omega << " rad/s, " << mode.frequency_hz << " Hz";
+      largest = std::max(largest, l.real() / std::abs(l));
+    }
+    EXPECT_GT(largest, 1e-6) << "the case no longer has the asymmetry this test is about";
+  }
+}
+
 // The blade standing up on its free hinge is an equilibrium too, an inverted pendulum:
 // lambda = +sqrt(m g r_cg / I) = sqrt(3 g / (2 L)) for the uniform blade from the hinge
 // (the section rotary inertia, I20 = 0.25 kg m beside m L^2 / 3 = 417 kg m^2, moves it by

@@ -280,6 +280,22 @@ struct Eigenpairs {
   Eigen::MatrixXcd z;  // first-order state vectors (displacement part first)
 };
 
+// The real part that the skew part K_a = (K - K^T) / 2 of the tangent gives the root lambda
+// with the vector x, to first order: for M, K symmetric and D = G + C, the left vector of
+// (lambda^2 M + lambda D + K) x = 0 is conj(x) where D is skew (gyroscopic), and a
+// perturbation K_a moves lambda by -x^H K_a x / x^H (2 lambda M + D) x; its magnitude.
+double CirculatoryShift(const Linearization& lin, std::complex<double> lambda,
+                        const Eigen::VectorXcd& x) {
+  const Eigen::VectorXd xr = x.real(), xi = x.imag();
+  // x^H K_a x = i (xr^T K_a xi - xi^T K_a xr) = 2 i xr^T K_a xi (K_a skew, its real quadratic
+  // forms zero), and xr^T K_a xi = (xr^T K xi - xi^T K xr) / 2
+  const double kx = 0.5 * (xr.dot(lin.K * xi) - xi.dot(lin.K * xr));
+  const std::complex<double> numerator(0.0, 2 * kx);
+  const Eigen::VectorXcd Mx = lin.M * x, Dx = lin.D * x;
+  const std::complex<double> denominator = 2.0 * lambda * x.dot(Mx) + x.dot(Dx);
+  return std::abs(denominator) > 0 ? std::abs(numerator / denominator) : 0.0;
+}
+
 // The nev eigenvalues of the linearization nearest the shift, with their vectors: Arnoldi
 // on the shift-inverted first-order system (Spectra) with a growing subspace; a small
 // system that still fails (tightly clustered or huge spread of eigenvalues) is solved
@@ -364,12 +380,22 @@ ModesResult SolveModes(const Model& model, const Eigen::VectorXd& q, double omeg
     // A free hinge's motion (|lambda| at round-off beside the other modes') has neither
     // strain nor potential energy, both at round-off: rigid, at lambda = 0.
     const double lambda_free = 1e-6 * lambda_max;
-    // Stability: Re lambda > 0 beyond round-off. The eigenvalues of undamped (gyroscopic)
-    // modes are imaginary to the solver's accuracy, 1e-9 relative; 1e-6 |lambda| (a damping
-    // ratio of -1e-6) is far above that and far below any instability that matters.
+    // Stability: Re lambda > 0 beyond round-off and beyond the tangent's asymmetry. The
+    // eigenvalues of undamped (gyroscopic) modes are imaginary to the solver's accuracy, 1e-9
+    // relative, where K is symmetric; 1e-6 |lambda| (a damping ratio of -1e-6) is far above
+    // that and far below any instability that matters. K is not quite symmetric about a
+    // deformed state: the inertial loads are projected with the complemented S, the
+    // linearization of the section's turn, not the exact Jacobian of its position, so they
+    // are the gradient of a potential only to first order in the elastic rotations (a
+    // relative asymmetry of 3e-8 on the 20-element example at 30 rad/s). Nothing else in the
+    // model is circulatory (no aerodynamics; loads and force elements have potentials), so the
+    // real part that the asymmetry gives a mode (CirculatoryShift, twice it for its
+    // first-order estimate) is the formulation's, not an instability.
     for (Eigen::Index i = 0; i < lambda.size() && res.stable; ++i) {
       const std::complex<double> l = lambda(i);
       if (std::abs(l) <= lambda_free || l.real() <= 1e-6 * std::abs(l)) continue;
+      if (l.real() <= 1e-6 * std::abs(l) + 2 * CirculatoryShift(lin, l, pairs.z.col(i).head(n)))
+        continue;
       res.stable = false;
       res.instability =
           std::abs(l.imag()) <= 1e-9 * std::abs(l)
