@@ -97,6 +97,7 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
     return a * b - b * a;
   };
   const Eigen::VectorXd w = CoordinateRates(system.M.C[0], system.K.C[0]);
+  const Eigen::VectorXd w_inverse = w.cwiseInverse(), d1 = h * w;  // a1 = [0 diag(d1); XZ1]
   // Y = Phi(t_k) of the balanced state, k = 0 ... steps; the solutions' coordinates at the
   // steps, observed: W_k = observe(psi_k) w^-1 Y_k's upper rows, stacked (n rows per step).
   Eigen::MatrixXd Y = Eigen::MatrixXd::Identity(2 * n, 2 * n), next(2 * n, 2 * n);
@@ -105,14 +106,13 @@ FloquetResult SolveFloquet(const PeriodicSystem& system, int steps,
   for (int k = 0; k < steps; ++k) {
     const double t = k * h;
     W.middleRows(k * n, n).noalias() =
-        observe(system.omega * t) * w.cwiseInverse().asDiagonal() * Y.topRows(n);
+        observe(system.omega * t) * w_inverse.asDiagonal() * Y.topRows(n);
     const Eigen::MatrixXd A1 = FirstOrder(system, w, system.omega * (t + c1 * h));
     const Eigen::MatrixXd A2 = FirstOrder(system, w, system.omega * (t + 0.5 * h));
     const Eigen::MatrixXd A3 = FirstOrder(system, w, system.omega * (t + c3 * h));
     trace += h * (5 * A1.trace() + 8 * A2.trace() + 5 * A3.trace()) / 18;
     const Eigen::MatrixXd a1 = h * A2, a2 = (r15 * h / 3) * (A3 - A1),
                           a3 = (10 * h / 3) * (A3 - 2 * A2 + A1);
-    const Eigen::VectorXd d1 = h * w;  // a1 = [0 diag(d1); XZ1]
     const Eigen::MatrixXd XZ1 = a1.bottomRows(n);
     const Eigen::MatrixXd C1 = BracketOfFirstOrder(d1, XZ1, a2);
     const Eigen::MatrixXd C2 = (-1.0 / 60) * BracketOfFirstOrder(d1, XZ1, 2 * a3 + C1);

@@ -395,17 +395,12 @@ std::string MultibladeRoots(const Model& model, const Eigen::VectorXd& Z, double
 }
 
 // A blade's share of the reduced rotor's matrices, Pb^T A_b Pb (Pb = diag(Phi_b, I)) of its
-// equations in its extended coordinates (z_b, s).
-Reduced ReduceBlade(const Linearization& lin, const Eigen::MatrixXd& Phi, int ns) {
-  const int n = static_cast<int>(Phi.rows()), m = static_cast<int>(Phi.cols());
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n + ns, m + ns);
-  P.topLeftCorner(n, m) = Phi;
-  P.bottomRightCorner(ns, ns).setIdentity();
-  const auto reduce = [&P](const SparseMatrix& A) -> Eigen::MatrixXd {
-    const Eigen::MatrixXd AP = A * P;
-    return P.transpose() * AP;
-  };
-  return {reduce(lin.M), reduce(lin.D), reduce(lin.K)};
+// equations in its extended coordinates (z_b, s): ReduceMatrix of a rotor of that one blade.
+Reduced ReduceBlade(const Linearization& lin, const Eigen::MatrixXd& Phi) {
+  Reduction one;
+  one.Phi = {Phi};
+  one.offset = {0, static_cast<int>(Phi.rows())};
+  return {ReduceMatrix(lin.M, one), ReduceMatrix(lin.D, one), ReduceMatrix(lin.K, one)};
 }
 
 // The reduced rotor's matrices at the hub angles 2 pi k / samples, k = 0 ... samples - 1 (r0
@@ -446,8 +441,8 @@ std::vector<Reduced> ReducedOverRevolution(const Model& model, const Eigen::Vect
       drive.omega = omega;
       drive.azimuth = 2 * std::numbers::pi * a / samples;
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(e.z.size());
-      e.share[a] = ReduceBlade(EvaluateBlade(*e.blade, e.z, zero, zero, drive, Jacobians::all),
-                               red.Phi[b], ns);
+      e.share[a] =
+          ReduceBlade(EvaluateBlade(*e.blade, e.z, zero, zero, drive, Jacobians::all), red.Phi[b]);
     }
     return e.share[a];
   };
@@ -461,13 +456,12 @@ std::vector<Reduced> ReducedOverRevolution(const Model& model, const Eigen::Vect
       A->block(os, os, ns, ns) += sign * a->bottomRightCorner(ns, ns);
     }
   };
-  std::vector<Reduced> out(samples, r0);
-  for (int k = 1; k < samples; ++k) {
-    for (int b = 0; b < N; ++b) {
-      add(b, share(b, (k + b * step) % samples), 1.0, &out[k]);
-      add(b, share(b, (b * step) % samples), -1.0, &out[k]);
-    }
-  }
+  Reduced own = r0;  // the support's own terms: r0 less the blades' shares at hub angle 0
+  for (int b = 0; b < N; ++b) add(b, share(b, (b * step) % samples), -1.0, &own);
+  std::vector<Reduced> out(samples, own);
+  out[0] = r0;
+  for (int k = 1; k < samples; ++k)
+    for (int b = 0; b < N; ++b) add(b, share(b, (k + b * step) % samples), 1.0, &out[k]);
   return out;
 }
 
@@ -629,8 +623,8 @@ StabilityResult SolveStability(const Model& model, const std::vector<double>& om
       if (solved.size() > 3) solved.erase(solved.begin());
     }
     if (pool) {
+      checked = checked || (w->out.failure.empty() && omega[k] > 0);  // before a worker writes it
       pool->Submit([&model, &res, &options, w] { SolveRoots(model, res.method, options, false, w); });
-      checked = checked || (w->out.failure.empty() && omega[k] > 0);
       report(pool->Completed());
     } else {
       SolveRoots(model, res.method, options, !checked, w);
